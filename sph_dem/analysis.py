@@ -1,0 +1,101 @@
+"""Reading outputs, error norms, reference data and ``results.json``."""
+
+import json
+import os
+
+import numpy as np
+from pysph.solver.utils import get_files, load
+
+REFDATA_ENV = 'SPH_DEM_REFDATA'
+
+
+def refdata_dir(benchmark):
+    """Folder of a benchmark's reference curves.
+
+    ``$SPH_DEM_REFDATA/<benchmark>`` if that variable is set, else
+    ``../shared/refdata/<benchmark>`` beside the project checkout.
+    """
+    root = os.environ.get(REFDATA_ENV)
+    if root is None:
+        here = os.path.dirname(os.path.abspath(__file__))
+        root = os.path.join(here, os.pardir, os.pardir, 'shared', 'refdata')
+    path = os.path.normpath(os.path.join(root, benchmark))
+    if not os.path.isdir(path):
+        raise FileNotFoundError(
+            'reference data for %r not found at %s; set %s to the refdata '
+            'folder.' % (benchmark, path, REFDATA_ENV))
+    return path
+
+
+def output_files(output_dir):
+    """The PySPH output files of a run, in time order."""
+    return get_files(output_dir)
+
+
+def load_output(fname):
+    """``(arrays, solver_data)`` of one output file."""
+    data = load(fname)
+    return data['arrays'], data['solver_data']
+
+
+def linf(values):
+    return float(np.max(np.abs(values))) if len(values) else 0.0
+
+
+def rms(values):
+    return float(np.sqrt(np.mean(np.square(values)))) if len(values) else 0.0
+
+
+def convergence_order(resolutions, errors):
+    """Least-squares slope of log(error) against log(resolution spacing)."""
+    x, y = np.log(np.asarray(resolutions)), np.log(np.asarray(errors))
+    return float(np.polyfit(x, y, 1)[0])
+
+
+def _jsonable(value):
+    if isinstance(value, dict):
+        return {str(k): _jsonable(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_jsonable(v) for v in value]
+    if isinstance(value, np.ndarray):
+        return value.tolist()
+    if isinstance(value, np.generic):
+        return value.item()
+    return value
+
+
+def run_summary(output_dir, info_fname):
+    """Particle count, step count and solve wall time of a finished run."""
+    files = output_files(output_dir)
+    arrays, solver_data = load_output(files[-1])
+    n_particles = int(sum(pa.get_number_of_particles()
+                          for pa in arrays.values()))
+    with open(info_fname) as f:
+        info = json.load(f)
+    return {'n_particles': n_particles, 'n_steps': int(solver_data['count']),
+            't_final': float(solver_data['t']),
+            'dt': float(solver_data['dt']),
+            'run_time_s': float(info.get('cpu_time', 0.0)),
+            'completed': bool(info.get('completed', False))}
+
+
+def write_results(output_dir, case, parameters, summary, errors, curves,
+                  status='completed', **extra):
+    """Write ``results.json`` and return its path.
+
+    ``curves`` maps a curve name to ``{axis_name: list, ...}``.
+    """
+    results = {'case': case, 'status': status, 'parameters': parameters}
+    results.update(summary)
+    results['errors'] = errors
+    results['curves'] = curves
+    results.update(extra)
+    path = os.path.join(output_dir, 'results.json')
+    with open(path, 'w') as f:
+        json.dump(_jsonable(results), f, indent=1)
+    return path
+
+
+def read_results(output_dir):
+    with open(os.path.join(output_dir, 'results.json')) as f:
+        return json.load(f)

@@ -1,0 +1,63 @@
+"""Application base for sph_dem examples.
+
+Adds to PySPH's ``Application`` what every example needs:
+
+- ``run()`` also post-processes (PySPH's does not) and writes
+  ``results.json``;
+- a :class:`~sph_dem.validation.Watchdog` checked after steps; when it fires,
+  the current state is dumped beside the outputs written so far, a
+  ``results.json`` with ``status: "unstable"`` is written, and the run stops
+  with ``SystemExit`` carrying the message;
+- ``OMP_WAIT_POLICY=PASSIVE`` by default, since two OpenMP runs on a small
+  machine otherwise slow each other down by an order of magnitude.
+"""
+
+import os
+
+os.environ.setdefault('OMP_WAIT_POLICY', 'PASSIVE')
+
+from pysph.solver.application import Application  # noqa: E402
+
+from .analysis import run_summary, write_results  # noqa: E402
+from .validation import SimulationUnstable  # noqa: E402
+
+
+class SPHDEMApplication(Application):
+    """Base class of the examples; subclasses set ``case`` and
+    ``self.watchdog`` (in ``create_particles``) and implement
+    ``post_process`` by calling :meth:`save_results`."""
+
+    case = 'unnamed'
+    watchdog = None
+
+    def post_step(self, solver):
+        if self.watchdog is not None:
+            self.watchdog(solver)
+
+    def run(self, argv=None):
+        self.setup(argv)
+        try:
+            self.solve()
+            if self.watchdog is not None:
+                self.watchdog.check(self.particles, self.solver.t)
+        except SimulationUnstable as exc:
+            self.solver.dump_output()
+            self._write_info(self.info_filename, completed=False,
+                             cpu_time=0.0)
+            write_results(self.output_dir, self.case, self.parameters(),
+                          run_summary(self.output_dir, self.info_filename),
+                          errors={}, curves={}, status='unstable',
+                          message=str(exc))
+            raise SystemExit('sph_dem: run stopped: %s Outputs so far are in '
+                             '%s' % (exc, self.output_dir))
+        self.post_process(self.info_filename)
+
+    def parameters(self):
+        """The run's command-line options (the JSON-friendly ones)."""
+        return {k: v for k, v in vars(self.options).items()
+                if isinstance(v, (int, float, str, bool, type(None)))}
+
+    def save_results(self, errors, curves, **extra):
+        summary = run_summary(self.output_dir, self.info_filename)
+        return write_results(self.output_dir, self.case, self.parameters(),
+                             summary, errors, curves, **extra)

@@ -1,0 +1,86 @@
+r"""Kick-drift-kick time integration (paper eqs. 41-44).
+
+One step of size :math:`\Delta t`:
+
+1. half kick:  :math:`\mathbf{v}^{n+1/2} = \mathbf{v}^n + \tfrac{\Delta t}{2}\mathbf{a}^n`
+2. continuity with the half-step velocities at :math:`\mathbf{x}^n`:
+   :math:`(d\rho/dt)^{n+1/2}` (equation stage 0)
+3. drift: :math:`\mathbf{x}^{n+1} = \mathbf{x}^n + \Delta t\,\mathbf{v}^{n+1/2}`,
+   :math:`\rho^{n+1} = \rho^n + \Delta t\,(d\rho/dt)^{n+1/2}`
+4. forces at the new positions: :math:`\mathbf{a}^{n+1}` (equation stage 1)
+5. second half kick: :math:`\mathbf{v}^{n+1} = \mathbf{v}^{n+1/2} + \tfrac{\Delta t}{2}\mathbf{a}^{n+1}`
+
+Reusing the density rate of the previous force evaluation in step 3 (a
+plain leap-frog) is unstable for WCSPH; evaluating continuity with the
+half-step velocities is the arrangement of PySPH's ``GTVFIntegrator``, whose
+stage order this follows. The scheme supplies the equations as a
+``MultiStageEquations`` of two stages: [continuity, forces].
+"""
+
+from pysph.sph.integrator import Integrator
+from pysph.sph.integrator_step import IntegratorStep
+
+
+class KickDriftKickIntegrator(Integrator):
+    """Kick-drift-kick integrator over the two equation stages of the scheme.
+
+    Differs from ``GTVFIntegrator`` in two places: the first force stage is
+    evaluated before the first step (``initial_acceleration``), and, in a
+    periodic domain, the ghost copies are refreshed before continuity so that
+    they carry the half-step velocities too.
+    """
+
+    def one_timestep(self, t, dt):
+        self.stage1()
+        self.do_post_stage(0.5 * dt, 1)
+
+        # one_timestep is compiled by PySPH; ``self.integrator`` is this
+        # Python object there.
+        self.integrator.compute_continuity()
+
+        self.stage2()
+        self.update_domain()
+        self.do_post_stage(dt, 2)
+
+        self.compute_accelerations(1)
+
+        self.stage3()
+        self.do_post_stage(dt, 3)
+
+    def compute_continuity(self):
+        """Equation stage 0 at the unchanged positions; a periodic domain
+        first refreshes its ghost copies with the half-step velocities."""
+        if self.nnps.is_periodic:
+            self.update_domain()
+            self.compute_accelerations(0)
+        else:
+            self.compute_accelerations(0, update_nnps=False)
+
+    def initial_acceleration(self, t, dt):
+        """Evaluate the force stage once, so that the first half kick has
+        :math:`\\mathbf{a}^0`."""
+        self.acceleration_evals[1].compute(t, dt)
+
+
+class FluidStep(IntegratorStep):
+    """Kick-drift-kick stepper for fluid particles (velocity, position,
+    density)."""
+
+    def stage1(self, d_idx, d_u, d_v, d_w, d_au, d_av, d_aw, dt):
+        dtb2 = 0.5 * dt
+        d_u[d_idx] += dtb2 * d_au[d_idx]
+        d_v[d_idx] += dtb2 * d_av[d_idx]
+        d_w[d_idx] += dtb2 * d_aw[d_idx]
+
+    def stage2(self, d_idx, d_x, d_y, d_z, d_u, d_v, d_w, d_rho, d_arho,
+               dt):
+        d_x[d_idx] += dt * d_u[d_idx]
+        d_y[d_idx] += dt * d_v[d_idx]
+        d_z[d_idx] += dt * d_w[d_idx]
+        d_rho[d_idx] += dt * d_arho[d_idx]
+
+    def stage3(self, d_idx, d_u, d_v, d_w, d_au, d_av, d_aw, dt):
+        dtb2 = 0.5 * dt
+        d_u[d_idx] += dtb2 * d_au[d_idx]
+        d_v[d_idx] += dtb2 * d_av[d_idx]
+        d_w[d_idx] += dtb2 * d_aw[d_idx]

@@ -1,0 +1,88 @@
+r"""Adami et al. (2012) generalised wall boundary condition (paper eqs. 13-15).
+
+Walls (and, later, immersed bodies) are layers of ghost particles that fill
+the kernel support behind the fluid. Each step their velocity and pressure
+are extrapolated from the neighbouring fluid, so that the fluid sees no-slip
+and no-penetration at a wall that may move and accelerate.
+
+A wall particle array carries its own (prescribed) velocity ``u, v, w`` and
+acceleration ``au, av, aw``, and the extrapolated ghost state
+``ug, vg, wg``, ``p``, ``rho`` with the kernel sum ``wij``.
+"""
+
+from math import ceil
+
+from pysph.sph.equation import Equation
+
+
+class AdamiWallState(Equation):
+    r"""Ghost velocity, pressure and density of wall particles from the fluid.
+
+    Adami et al. (2012), eqs. 22-23 and 27-28 (paper eqs. 13-15):
+
+    .. math::
+        \tilde{\mathbf{v}}_w = \frac{\sum_f \mathbf{v}_f W_{wf}}{\sum_f W_{wf}},
+        \qquad \mathbf{v}^g_w = 2\mathbf{v}_w - \tilde{\mathbf{v}}_w
+
+    .. math::
+        p_w = \frac{\sum_f p_f W_{wf} + (\mathbf{g} - \mathbf{a}_w)\cdot
+        \sum_f \rho_f \mathbf{x}_{wf} W_{wf}}{\sum_f W_{wf}}, \qquad
+        \rho_w = \rho_0 \left(\frac{p_w}{K} + 1\right)
+
+    where :math:`\mathbf{a}_w` is the wall's own acceleration (``au, av, aw``
+    of the wall array; zero for a fixed wall) and the density inverts the
+    linear equation of state :class:`sph_dem.fluid.LinearEOS`.
+
+    PySPH splits this into ``SetWallVelocity`` and ``SolidWallPressureBC``,
+    which each zero and accumulate the same ``wij`` and so cannot share a
+    group (the sum doubles). One equation does both in a single neighbour
+    pass, which is correct in any grouping and saves a loop.
+    """
+
+    def __init__(self, dest, sources, rho0, c0, gx=0.0, gy=0.0, gz=0.0):
+        self.rho0 = rho0
+        self.K = rho0 * c0 * c0
+        self.gx = gx
+        self.gy = gy
+        self.gz = gz
+        super().__init__(dest, sources)
+
+    def initialize(self, d_idx, d_p, d_ug, d_vg, d_wg, d_wij):
+        d_p[d_idx] = 0.0
+        d_ug[d_idx] = 0.0
+        d_vg[d_idx] = 0.0
+        d_wg[d_idx] = 0.0
+        d_wij[d_idx] = 0.0
+
+    def loop(self, d_idx, s_idx, d_p, d_ug, d_vg, d_wg, d_wij,
+             d_au, d_av, d_aw, s_p, s_rho, s_u, s_v, s_w, WIJ, XIJ):
+        gdotx = ((self.gx - d_au[d_idx]) * XIJ[0] +
+                 (self.gy - d_av[d_idx]) * XIJ[1] +
+                 (self.gz - d_aw[d_idx]) * XIJ[2])
+        d_p[d_idx] += (s_p[s_idx] + s_rho[s_idx] * gdotx) * WIJ
+        d_ug[d_idx] += s_u[s_idx] * WIJ
+        d_vg[d_idx] += s_v[s_idx] * WIJ
+        d_wg[d_idx] += s_w[s_idx] * WIJ
+        d_wij[d_idx] += WIJ
+
+    def post_loop(self, d_idx, d_p, d_rho, d_u, d_v, d_w,
+                  d_ug, d_vg, d_wg, d_wij):
+        if d_wij[d_idx] > 1e-14:
+            d_p[d_idx] /= d_wij[d_idx]
+            d_ug[d_idx] /= d_wij[d_idx]
+            d_vg[d_idx] /= d_wij[d_idx]
+            d_wg[d_idx] /= d_wij[d_idx]
+        d_ug[d_idx] = 2.0 * d_u[d_idx] - d_ug[d_idx]
+        d_vg[d_idx] = 2.0 * d_v[d_idx] - d_vg[d_idx]
+        d_wg[d_idx] = 2.0 * d_w[d_idx] - d_wg[d_idx]
+        d_rho[d_idx] = self.rho0 * (d_p[d_idx] / self.K + 1.0)
+
+
+def wall_layers(kernel, hdx):
+    """Number of ghost layers that cover the kernel support: at least 3.
+
+    The support radius is ``kernel.radius_scale * hdx * dx``; a fluid
+    particle half a spacing from the wall sees ``radius_scale * hdx - 0.5``
+    spacings into it, so ``ceil(radius_scale * hdx)`` layers are enough.
+    """
+    return max(3, int(ceil(kernel.radius_scale * hdx - 1e-9)))
