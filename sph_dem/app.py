@@ -37,7 +37,14 @@ class SPHDEMApplication(Application):
     def run(self, argv=None):
         self.setup(argv)
         try:
-            self.solve()
+            try:
+                self.solve()
+            except RuntimeError as exc:
+                if 'NNPS' not in str(exc):
+                    raise
+                raise SimulationUnstable(
+                    'the neighbour search failed (%s): particles have flown '
+                    'far apart.' % exc) from exc
             if self.watchdog is not None:
                 self.watchdog.check(self.particles, self.solver.t)
         except SimulationUnstable as exc:

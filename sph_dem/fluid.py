@@ -30,7 +30,47 @@ from pysph.sph.wc.viscosity import LaminarViscosity
 __all__ = [
     'ContinuityEquation', 'LaminarViscosity', 'LinearEOS', 'PressureGradient',
     'LaminarViscosityGhost', 'MonaghanArtificialViscosity', 'BodyForce',
+    'DensityDiffusion', 'VISCOUS_ETA',
 ]
+
+VISCOUS_ETA = 1e-3
+
+
+class DensityDiffusion(Equation):
+    r"""Density diffusion of delta-SPH (Molteni & Colagrossi 2009, eq. 9)
+    with the hydrostatic correction of Fourtakas et al. (2019, eq. 14),
+    added to the continuity equation between fluid particles.
+
+    .. math::
+        \frac{d\rho_a}{dt} \mathrel{+}= \delta h c_0 \sum_b 2\left[
+        (\rho_a - \rho_b) - \frac{\rho_0\, \mathbf{g}\cdot\mathbf{x}_{ab}}
+        {c_0^2}\right] \frac{\mathbf{x}_{ab}\cdot\nabla_a W_{ab}}
+        {|\mathbf{x}_{ab}|^2 + 0.01 h^2} \frac{m_b}{\rho_b}
+
+    The second term is the density difference of the hydrostatic state
+    under the linear EOS, so a fluid at rest is left untouched while the
+    checkerboard pressure noise that grows at tank corners is damped.
+    Not in the paper; ``delta = 0`` leaves it out of the scheme.
+    """
+
+    def __init__(self, dest, sources, delta, c0, rho0, gx=0.0, gy=0.0,
+                 gz=0.0):
+        self.delta = delta
+        self.c0 = c0
+        self.rho0 = rho0
+        self.gx = gx
+        self.gy = gy
+        self.gz = gz
+        super().__init__(dest, sources)
+
+    def loop(self, d_idx, s_idx, d_rho, s_rho, s_m, d_arho, XIJ, DWIJ,
+             R2IJ, EPS, HIJ):
+        gdotx = self.gx * XIJ[0] + self.gy * XIJ[1] + self.gz * XIJ[2]
+        drho = (d_rho[d_idx] - s_rho[s_idx] -
+                self.rho0 * gdotx / (self.c0 * self.c0))
+        xdotdw = XIJ[0] * DWIJ[0] + XIJ[1] * DWIJ[1] + XIJ[2] * DWIJ[2]
+        d_arho[d_idx] += (self.delta * HIJ * self.c0 * 2.0 * drho * xdotdw /
+                          (R2IJ + EPS) * s_m[s_idx] / s_rho[s_idx])
 
 
 class LinearEOS(Equation):

@@ -17,7 +17,8 @@ from pysph.base import kernels
 from pysph.sph.equation import Group, MultiStageEquations
 from pysph.sph.scheme import Scheme
 
-from .fluid import (VISCOUS_ETA, BodyForce, ContinuityEquation, LaminarViscosity,
+from .fluid import (VISCOUS_ETA, BodyForce, ContinuityEquation,
+                    DensityDiffusion, LaminarViscosity,
                     LaminarViscosityGhost, LinearEOS,
                     MonaghanArtificialViscosity, PressureGradient)
 from .integrator import FluidStep, KickDriftKickIntegrator
@@ -58,6 +59,8 @@ class SPHDEMScheme(Scheme):
         Kinematic viscosity [m^2/s]; 0 drops the viscous terms.
     alpha : float
         Monaghan artificial viscosity coefficient; 0 drops the term.
+    delta : float
+        Density diffusion coefficient (delta-SPH); 0 drops the term.
     gravity : sequence of 3 floats
         Body force per unit mass [m/s^2]; all zero drops the term.
     u_max : float
@@ -68,7 +71,7 @@ class SPHDEMScheme(Scheme):
     """
 
     def __init__(self, fluids, walls, dim, rho0, c0, h0, nu=0.0, alpha=0.0,
-                 gravity=(0.0, 0.0, 0.0), u_max=None, kernel='QuinticSpline'):
+                 delta=0.1, gravity=(0.0, 0.0, 0.0), u_max=None, kernel='QuinticSpline'):
         self.fluids = list(fluids)
         self.walls = list(walls)
         self.dim = dim
@@ -77,6 +80,7 @@ class SPHDEMScheme(Scheme):
         self.h0 = h0
         self.nu = nu
         self.alpha = alpha
+        self.delta = delta
         self.gravity = tuple(gravity)
         self.u_max = u_max
         self.kernel = kernel
@@ -94,6 +98,8 @@ class SPHDEMScheme(Scheme):
         require_non_negative('nu', self.nu, 'Use 0 for an inviscid fluid.')
         require_non_negative('alpha', self.alpha, 'Use 0 to switch the '
                              'artificial viscosity off.')
+        require_non_negative('delta', self.delta, 'Use 0 to switch the '
+                             'density diffusion off, 0.1 is usual.')
         require_choice('kernel', self.kernel, KERNELS)
         if len(self.gravity) != 3:
             raise ValueError('gravity must have 3 components, got %r'
@@ -108,11 +114,14 @@ class SPHDEMScheme(Scheme):
             '--alpha', action='store', type=float, dest='alpha', default=None,
             help='Artificial viscosity coefficient (0 switches it off).')
         group.add_argument(
+            '--delta', action='store', type=float, dest='delta', default=None,
+            help='Density diffusion coefficient (0 switches it off).')
+        group.add_argument(
             '--kernel', action='store', type=str, dest='kernel', default=None,
             help='SPH kernel, one of %s.' % ', '.join(KERNELS))
 
     def consume_user_options(self, options):
-        given = {k: getattr(options, k) for k in ('alpha', 'kernel')
+        given = {k: getattr(options, k) for k in ('alpha', 'delta', 'kernel')
                  if getattr(options, k) is not None}
         self.configure(**given)
 
@@ -150,9 +159,15 @@ class SPHDEMScheme(Scheme):
 
     def _continuity_stage(self):
         sources = self.fluids + self.walls
-        return [Group(equations=[
-            ContinuityEquation(dest=f, sources=sources) for f in self.fluids
-        ])]
+        eqs = []
+        for f in self.fluids:
+            eqs.append(ContinuityEquation(dest=f, sources=sources))
+            if self.delta > 0.0:
+                gx, gy, gz = self.gravity
+                eqs.append(DensityDiffusion(
+                    dest=f, sources=self.fluids, delta=self.delta,
+                    c0=self.c0, rho0=self.rho0, gx=gx, gy=gy, gz=gz))
+        return [Group(equations=eqs)]
 
     def _force_stage(self):
         groups = [Group(equations=[

@@ -54,11 +54,13 @@ class Watchdog:
     props : sequence
         Properties checked for NaN/inf in every array.
     every : int
-        Check every so many steps (and always at the end of a run).
+        Check every so many steps (and always at the end of a run). A step
+        that goes wild can make the neighbour search fail in the very next
+        step, so the default checks every step; it costs a few numpy passes.
     """
 
     def __init__(self, bounds, props=('x', 'y', 'z', 'u', 'v', 'w', 'rho'),
-                 every=20):
+                 every=1):
         self.bounds = bounds
         self.props = props
         self.every = every

@@ -1,0 +1,27 @@
+import importlib.util
+import os
+
+import pytest
+
+os.environ.setdefault('OMP_WAIT_POLICY', 'PASSIVE')
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def load_example(name):
+    """Import ``examples/<name>.py`` as a module."""
+    path = os.path.join(ROOT, 'examples', name + '.py')
+    spec = importlib.util.spec_from_file_location('example_' + name, path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+@pytest.fixture
+def run_example(tmp_path):
+    """Run an example's Application with arguments; return its app."""
+    def run(name, cls, *args):
+        app = getattr(load_example(name), cls)()
+        app.run(['-q', '-d', str(tmp_path / name)] + list(args))
+        return app
+    return run

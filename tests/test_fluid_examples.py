@@ -1,0 +1,106 @@
+"""Short physical runs of the fluid examples, bad input, and the watchdog."""
+
+import glob
+import os
+
+import numpy as np
+import pytest
+
+from sph_dem.analysis import read_results
+from sph_dem.analytic import poiseuille_series
+from sph_dem.geometry import block, box_walls
+
+from conftest import load_example
+
+
+def test_poiseuille_series_limits():
+    y = np.linspace(0.0, 1.0, 11)
+    assert np.abs(poiseuille_series(y, 0.0, 1e-5, 0.01, 1.0)).max() < 1e-9
+    steady = 1e-5 / (2 * 0.01) * y * (1 - y)
+    np.testing.assert_allclose(poiseuille_series(y, 1e4, 1e-5, 0.01, 1.0),
+                               steady, atol=1e-15)
+
+
+def test_block_and_walls_tile_space():
+    dx = 0.1
+    fluid = block(dx, (0.0, 0.0), (1.0, 0.5))
+    walls = box_walls(dx, (0.0, 0.0), (1.0, 0.8), 3, ('-x', '+x', '-y'))
+    assert fluid[0].size == 50
+    assert fluid[0].min() == pytest.approx(0.05)
+    # 3 layers under 16 columns, 3 layers beside 8 rows on each side.
+    assert walls[0].size == 3 * 16 + 2 * 3 * 8
+    pts = {(round(x, 6), round(y, 6)) for x, y in zip(*walls)}
+    assert len(pts) == walls[0].size
+    assert not pts & {(round(x, 6), round(y, 6)) for x, y in zip(*fluid)}
+    walls3d = box_walls(dx, (0, 0, 0), (0.5, 0.5, 0.5), 3,
+                        ('-x', '+x', '-y', '+y', '-z'))
+    assert walls3d[0].size == 11 * 11 * 8 - 5 * 5 * 5
+
+
+@pytest.mark.parametrize('example, cls, args, word', [
+    ('poiseuille', 'Poiseuille', ['--dx', '-0.1'], '--dx'),
+    ('poiseuille', 'Poiseuille', ['--dx', '0'], '--dx'),
+    ('poiseuille', 'Poiseuille', ['--nu', '-0.01'], '--nu'),
+    ('poiseuille', 'Poiseuille', ['--dx', '0.013'], 'dx'),
+    ('poiseuille', 'Poiseuille', ['--kernel', 'Gaussian'], 'kernel'),
+    ('hydrostatic_tank', 'HydrostaticTank',
+     ['--height', '2', '--tank-height', '1'], 'fluid block'),
+    ('hydrostatic_tank', 'HydrostaticTank', ['--alpha', '-1'], 'alpha'),
+])
+def test_bad_input_is_a_clear_value_error(run_example, example, cls, args,
+                                          word):
+    with pytest.raises(ValueError, match=word):
+        run_example(example, cls, *args)
+
+
+@pytest.mark.slow
+def test_poiseuille_short_run_matches_series(run_example):
+    app = run_example('poiseuille', 'Poiseuille', '--dx', '0.05', '--tf', '5')
+    res = read_results(app.output_dir)
+    assert res['n_steps'] == 160
+    assert res['n_particles'] == 12 * 20 + 2 * 3 * 12
+    assert res['errors']['linf_rel_t5'] < 0.03
+    curve = res['curves']['u_vs_y_t5']
+    centre = np.interp(0.5, curve['y'], curve['u_sph'])
+    assert centre == pytest.approx(
+        poiseuille_series([0.5], 5.0, 1e-5, 0.01, 1.0)[0], rel=0.03)
+    assert os.path.exists(os.path.join(app.output_dir, 'u_vs_y.png'))
+    assert glob.glob(os.path.join(app.output_dir, '*.hdf5'))
+
+
+@pytest.mark.slow
+def test_hydrostatic_tank_coarse(run_example):
+    app = run_example('hydrostatic_tank', 'HydrostaticTank', '--dx', '0.1',
+                      '--tf', '1.5')
+    errors = read_results(app.output_dir)['errors']
+    assert errors['bottom_pressure_rel'] < 0.02
+    assert errors['spurious_speed_rel'] < 0.005
+    assert errors['surface_drift_rel'] < 0.01
+
+
+@pytest.mark.slow
+def test_unstable_run_stops_and_keeps_outputs(tmp_path):
+    app = load_example('hydrostatic_tank').HydrostaticTank()
+    out = str(tmp_path / 'unstable')
+    with pytest.raises(SystemExit, match='run stopped'):
+        app.run(['-q', '-d', out, '--dx', '0.1', '--tf', '1.0',
+                 '--timestep', '0.02'])
+    res = read_results(out)
+    assert res['status'] == 'unstable'
+    assert 'hydrostatic' in res['case'] and res['message']
+    assert len(glob.glob(os.path.join(out, '*.hdf5'))) >= 2
+
+
+def test_watchdog_catches_nan_and_escape():
+    from pysph.base.utils import get_particle_array
+    from sph_dem.validation import SimulationUnstable, Watchdog
+    pa = get_particle_array(name='fluid', x=[0.1, 0.2], y=[0.1, 0.1])
+    dog = Watchdog({'fluid': ((0.0, 0.0), (1.0, 1.0))})
+    dog.check([pa], 0.0)
+    pa.u[1] = np.nan
+    with pytest.raises(SimulationUnstable, match="non-finite values of 'u'"):
+        dog.check([pa], 0.5)
+    pa.u[1] = 0.0
+    pa.y[0] = -0.01
+    with pytest.raises(SimulationUnstable, match='left the domain along y'):
+        dog.check([pa], 0.5)
