@@ -5,7 +5,10 @@ from the hydrostatic density, is run until the acoustic transients have
 died out. Checked against the hydrostatic solution p = rho0 g (H - y):
 
 - the pressure of the bottom wall's first ghost layer (mean over the last
-  quarter of the run), relative to rho0 g H;
+  quarter of the run), relative to rho0 g H; also against the equilibrium
+  of the weakly-compressible model itself, whose bottom pressure is the
+  weight of the column, rho0 g H (1 + g H / (2 c0^2)): 0.25 % above rho0 g H
+  with c0 = 10 sqrt(2 g H);
 - the spurious speed max|u| / sqrt(g H) over the second half of the run;
 - the drift of the free surface (highest fluid particle) from its start.
 
@@ -110,8 +113,12 @@ class HydrostaticTank(SPHDEMApplication):
         y = fluid.y
         interior = y < H - 3 * dx
         p_exact = hydrostatic_pressure(y, RHO0, G, H)
+        c0 = 10.0 * np.sqrt(2.0 * G * H)
+        wc_offset = G * H / (2.0 * c0 ** 2)
         errors = {
             'bottom_pressure_rel': abs(float(np.mean(p_bottom[late]))),
+            'bottom_pressure_rel_wc': abs(float(np.mean(p_bottom[late])) -
+                                          wc_offset),
             'spurious_speed_rel': float(np.max(u_max[settled]) /
                                         np.sqrt(G * H)),
             'surface_drift_rel': float(np.max(np.abs(y_top - y_top[0])) / H),

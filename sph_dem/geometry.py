@@ -81,3 +81,27 @@ def particle_array(name, coords, dx, rho, hdx, **props):
     return get_particle_array(
         name=name, m=rho * dx ** dim, rho=rho, h=hdx * dx, **xyz, **props
     )
+
+
+def sphere_array(name, centres, radius, material, dim, **props):
+    """DEM spheres (disks of unit depth in 2D) of one material.
+
+    ``centres`` is a list of coordinate arrays (one per axis, ``dim`` of
+    them); ``radius`` a number or an array. Mass is ``rho`` times the volume
+    (4/3 pi R^3) or, in 2D, the area (pi R^2); the scheme's
+    ``setup_properties`` sets the moment of inertia from it.
+    """
+    if len(centres) != dim:
+        raise ValueError('sphere_array: %d coordinate arrays for dim = %d'
+                         % (len(centres), dim))
+    n = np.asarray(centres[0]).size
+    rad = np.broadcast_to(np.asarray(radius, float), (n,)).copy()
+    volume = 4.0 / 3.0 * np.pi * rad ** 3 if dim == 3 else np.pi * rad ** 2
+    xyz = dict(zip(AXES, [np.asarray(c, float) for c in centres]))
+    pa = get_particle_array(name=name, m=material.rho * volume,
+                            rho=material.rho, h=rad, **xyz, **props)
+    for prop, value in (('rad', rad), ('E', material.E),
+                        ('poisson', material.nu)):
+        pa.add_property(prop)
+        pa.get(prop)[:] = value
+    return pa

@@ -42,14 +42,22 @@ class KickDriftKickIntegrator(Integrator):
         self.update_domain()
         self.do_post_stage(dt, 2)
 
-        self.compute_accelerations(1)
+        self.compute_accelerations(self.integrator.force_stage)
 
         self.stage3()
         self.do_post_stage(dt, 3)
 
+    @property
+    def force_stage(self):
+        """Index of the force stage: the last one."""
+        return len(self.acceleration_evals) - 1
+
     def compute_continuity(self):
         """Equation stage 0 at the unchanged positions; a periodic domain
-        first refreshes its ghost copies with the half-step velocities."""
+        first refreshes its ghost copies with the half-step velocities. A
+        scene without fluid has a single (force) stage and skips this."""
+        if len(self.acceleration_evals) == 1:
+            return
         if self.nnps.is_periodic:
             self.update_domain()
             self.compute_accelerations(0)
@@ -58,8 +66,9 @@ class KickDriftKickIntegrator(Integrator):
 
     def initial_acceleration(self, t, dt):
         """Evaluate the force stage once, so that the first half kick has
-        :math:`\\mathbf{a}^0`."""
-        self.acceleration_evals[1].compute(t, dt)
+        :math:`\\mathbf{a}^0`. It is given a zero step so that contact
+        histories are not advanced by this extra evaluation."""
+        self.acceleration_evals[-1].compute(t, 0.0)
 
 
 class FluidStep(IntegratorStep):
@@ -84,3 +93,38 @@ class FluidStep(IntegratorStep):
         d_u[d_idx] += dtb2 * d_au[d_idx]
         d_v[d_idx] += dtb2 * d_av[d_idx]
         d_w[d_idx] += dtb2 * d_aw[d_idx]
+
+
+class SphereStep(IntegratorStep):
+    r"""Kick-drift-kick stepper for DEM spheres (disks in 2D):
+    :math:`\mathbf{v} \mathrel{+}= \tfrac{\Delta t}{2}\mathbf{F}/m`,
+    :math:`\boldsymbol{\omega} \mathrel{+}= \tfrac{\Delta t}{2}
+    \mathbf{T}/I` (isotropic inertia, ``I_inv = 1/I``), drift of the centre.
+    A sphere needs no orientation for its contacts."""
+
+    def stage1(self, d_idx, d_u, d_v, d_w, d_fx, d_fy, d_fz, d_m, d_wx,
+               d_wy, d_wz, d_tx, d_ty, d_tz, d_I_inv, dt):
+        dtb2m = 0.5 * dt / d_m[d_idx]
+        dtb2i = 0.5 * dt * d_I_inv[d_idx]
+        d_u[d_idx] += dtb2m * d_fx[d_idx]
+        d_v[d_idx] += dtb2m * d_fy[d_idx]
+        d_w[d_idx] += dtb2m * d_fz[d_idx]
+        d_wx[d_idx] += dtb2i * d_tx[d_idx]
+        d_wy[d_idx] += dtb2i * d_ty[d_idx]
+        d_wz[d_idx] += dtb2i * d_tz[d_idx]
+
+    def stage2(self, d_idx, d_x, d_y, d_z, d_u, d_v, d_w, dt):
+        d_x[d_idx] += dt * d_u[d_idx]
+        d_y[d_idx] += dt * d_v[d_idx]
+        d_z[d_idx] += dt * d_w[d_idx]
+
+    def stage3(self, d_idx, d_u, d_v, d_w, d_fx, d_fy, d_fz, d_m, d_wx,
+               d_wy, d_wz, d_tx, d_ty, d_tz, d_I_inv, dt):
+        dtb2m = 0.5 * dt / d_m[d_idx]
+        dtb2i = 0.5 * dt * d_I_inv[d_idx]
+        d_u[d_idx] += dtb2m * d_fx[d_idx]
+        d_v[d_idx] += dtb2m * d_fy[d_idx]
+        d_w[d_idx] += dtb2m * d_fz[d_idx]
+        d_wx[d_idx] += dtb2i * d_tx[d_idx]
+        d_wy[d_idx] += dtb2i * d_ty[d_idx]
+        d_wz[d_idx] += dtb2i * d_tz[d_idx]

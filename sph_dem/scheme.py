@@ -2,26 +2,38 @@
 
 The scene is described by the names of its particle arrays and by its
 physical parameters. A term whose parameter is zero, or whose arrays are
-absent, is left out altogether (no viscosity when ``nu = 0``, no artificial
+absent, is left out altogether: no viscosity when ``nu = 0``, no artificial
 viscosity when ``alpha = 0``, no wall group without walls, no body force when
-the body force is zero), so that a scene compiles and runs nothing it does
-not use.
+the body force is zero, no fluid equations without fluid, no contact
+equations without spheres, no tangential history (equations or arrays)
+without friction, no wall contact without plane walls.
 
-Equations come in two stages for :class:`KickDriftKickIntegrator`:
+With fluid, the equations come in two stages for
+:class:`KickDriftKickIntegrator`:
 
 - stage 0: continuity with the half-step velocities;
-- stage 1: equation of state, wall ghost state, momentum.
+- stage 1: equation of state, wall ghost state, momentum, DEM contact.
+
+Without fluid there is one stage, the forces.
 """
 
+from dataclasses import dataclass
+
+import numpy as np
 from pysph.base import kernels
 from pysph.sph.equation import Group, MultiStageEquations
 from pysph.sph.scheme import Scheme
 
+from .contact import (DEMBodyForce, HertzMindlinPlaneContact,
+                      HertzMindlinSphereContact, HertzPlaneContact,
+                      HertzSphereContact)
 from .fluid import (VISCOUS_ETA, BodyForce, ContinuityEquation,
                     DensityDiffusion, LaminarViscosity,
                     LaminarViscosityGhost, LinearEOS,
                     MonaghanArtificialViscosity, PressureGradient)
-from .integrator import FluidStep, KickDriftKickIntegrator
+from .integrator import FluidStep, KickDriftKickIntegrator, SphereStep
+from .materials import (Material, effective_modulus, hertz_contact_time, hertz_damping_coefficient,
+                        tangential_damping_coefficient)
 from .timestep import describe_time_step, fluid_time_step_limits
 from .validation import (require_choice, require_non_negative,
                          require_positive)
@@ -37,24 +49,88 @@ FLUID_OUTPUT = ('x', 'y', 'z', 'u', 'v', 'w', 'm', 'h', 'rho', 'p',
                 'gid', 'pid', 'tag')
 WALL_OUTPUT = ('x', 'y', 'z', 'u', 'v', 'w', 'm', 'h', 'rho', 'p',
                'gid', 'pid', 'tag')
+SPHERE_PROPS = ('x', 'y', 'z', 'u', 'v', 'w', 'm', 'h', 'rho', 'rad',
+                'I_inv', 'E', 'poisson', 'wx', 'wy', 'wz', 'fx', 'fy', 'fz',
+                'tx', 'ty', 'tz', 'gid', 'pid', 'tag')
+SPHERE_OUTPUT = ('x', 'y', 'z', 'u', 'v', 'w', 'wx', 'wy', 'wz', 'fx', 'fy',
+                 'fz', 'm', 'rad', 'h', 'gid', 'pid', 'tag')
+
+
+@dataclass(frozen=True)
+class PlaneWall:
+    """A fixed plane wall for DEM contact: a point on it and its unit normal
+    pointing into the domain."""
+    point: tuple
+    normal: tuple
+
+    def __post_init__(self):
+        n = np.asarray(self.normal, float)
+        if n.shape != (3,) or abs(np.linalg.norm(n) - 1.0) > 1e-9:
+            raise ValueError('PlaneWall normal must be a unit 3-vector, got '
+                             '%r' % (self.normal,))
+        if np.asarray(self.point, float).shape != (3,):
+            raise ValueError('PlaneWall point must be a 3-vector, got %r'
+                             % (self.point,))
+
+
+@dataclass(frozen=True)
+class ContactModel:
+    """DEM contact settings of a scene.
+
+    restitution, friction : sphere-sphere restitution (0, 1] and Coulomb
+        coefficient (0 removes the tangential history altogether).
+    wall_restitution, wall_friction : the same against plane walls.
+    planes : plane walls (:class:`PlaneWall`); their material is
+        ``wall_material``.
+    v_max : largest expected impact speed [m/s], for the time step.
+    steps_per_contact : the DEM time step is the Hertz contact time of the
+        stiffest, fastest pair divided by this.
+    n_slots : tangential-history slots per sphere.
+    """
+    restitution: float = 1.0
+    friction: float = 0.0
+    wall_restitution: float = 1.0
+    wall_friction: float = 0.0
+    planes: tuple = ()
+    wall_material: Material = None
+    v_max: float = 1.0
+    steps_per_contact: int = 50
+    n_slots: int = 16
+
+    def __post_init__(self):
+        for name in ('restitution', 'wall_restitution'):
+            e = getattr(self, name)
+            if not 0.0 < e <= 1.0:
+                raise ValueError('%s must be in (0, 1], got %r' % (name, e))
+        require_non_negative('friction', self.friction)
+        require_non_negative('wall_friction', self.wall_friction)
+        require_positive('v_max', self.v_max, 'Give the largest expected '
+                         'impact speed in m/s.')
+        require_positive('steps_per_contact', self.steps_per_contact)
+        require_positive('n_slots', self.n_slots)
+        if self.planes and self.wall_material is None:
+            raise ValueError('wall_material is needed with plane walls: give '
+                             'ContactModel(wall_material=Material(E, nu)).')
 
 
 class SPHDEMScheme(Scheme):
-    """Weakly-compressible SPH with Adami ghost walls.
+    """Weakly-compressible SPH with Adami ghost walls, and DEM spheres.
 
     Parameters
     ----------
-    fluids, walls : list of str
-        Names of the fluid and wall particle arrays.
+    fluids, walls, spheres : list of str
+        Names of the fluid, wall (ghost) and DEM sphere particle arrays.
+        Sphere populations of different sizes and materials share one array
+        (per-particle ``rad``, ``E``, ``poisson``, ``rho``).
     dim : int
         1, 2 or 3.
     rho0 : float
-        Reference density of the fluid [kg/m^3].
+        Reference density of the fluid [kg/m^3] (needed with fluid).
     c0 : float
         Artificial sound speed [m/s], usually 10 times the largest expected
-        flow speed.
+        flow speed (needed with fluid).
     h0 : float
-        Smoothing length [m] (used for the time step).
+        Smoothing length [m] (needed with fluid; the time step uses it).
     nu : float
         Kinematic viscosity [m^2/s]; 0 drops the viscous terms.
     alpha : float
@@ -68,13 +144,17 @@ class SPHDEMScheme(Scheme):
         defaults to ``c0 / 10``.
     kernel : str
         One of ``KERNELS``.
+    contact : ContactModel
+        DEM contact settings (needed with spheres).
     """
 
-    def __init__(self, fluids, walls, dim, rho0, c0, h0, nu=0.0, alpha=0.0,
-                 delta=0.1, gravity=(0.0, 0.0, 0.0), u_max=None, kernel='QuinticSpline'):
+    def __init__(self, dim, fluids=(), walls=(), spheres=(), rho0=None,
+                 c0=None, h0=None, nu=0.0, alpha=0.0, delta=0.1,
+                 gravity=(0.0, 0.0, 0.0), u_max=None, kernel='QuinticSpline',
+                 contact=None):
         self.fluids = list(fluids)
         self.walls = list(walls)
-        self.dim = dim
+        self.spheres = list(spheres)
         self.rho0 = rho0
         self.c0 = c0
         self.h0 = h0
@@ -84,17 +164,24 @@ class SPHDEMScheme(Scheme):
         self.gravity = tuple(gravity)
         self.u_max = u_max
         self.kernel = kernel
+        self.contact = contact
         self.solver = None
-        super().__init__(self.fluids, self.walls, dim)
+        super().__init__(self.fluids, self.walls + self.spheres, dim)
 
     # ------------------------------------------------------------------
     # Parameters and options
     def attributes_changed(self):
         require_choice('dim', self.dim, (1, 2, 3))
-        require_positive('rho0', self.rho0, 'Give the fluid density in kg/m^3.')
-        require_positive('c0', self.c0, 'Use about 10 times the largest '
-                         'flow speed.')
-        require_positive('h0', self.h0, 'The smoothing length is hdx * dx.')
+        if self.fluids:
+            require_positive('rho0', self.rho0,
+                             'Give the fluid density in kg/m^3.')
+            require_positive('c0', self.c0, 'Use about 10 times the largest '
+                             'flow speed.')
+            require_positive('h0', self.h0,
+                             'The smoothing length is hdx * dx.')
+        elif self.walls:
+            raise ValueError('walls (ghost particles) need a fluid; for DEM '
+                             'walls use ContactModel(planes=...).')
         require_non_negative('nu', self.nu, 'Use 0 for an inviscid fluid.')
         require_non_negative('alpha', self.alpha, 'Use 0 to switch the '
                              'artificial viscosity off.')
@@ -104,36 +191,66 @@ class SPHDEMScheme(Scheme):
         if len(self.gravity) != 3:
             raise ValueError('gravity must have 3 components, got %r'
                              % (self.gravity,))
-        clash = set(self.fluids) & set(self.walls)
-        if clash:
-            raise ValueError('arrays %s are listed both as fluids and walls'
-                             % sorted(clash))
+        names = self.fluids + self.walls + self.spheres
+        if len(set(names)) != len(names):
+            raise ValueError('an array is listed twice among fluids, walls '
+                             'and spheres: %s' % names)
+        if self.spheres and not isinstance(self.contact, ContactModel):
+            raise ValueError('contact: a scene with spheres needs a '
+                             'ContactModel, got %r' % (self.contact,))
+        if len(self.spheres) > 1:
+            raise ValueError('spheres: put every sphere population in one '
+                             'array (per-particle rad, E, poisson, rho).')
 
     def add_user_options(self, group):
-        group.add_argument(
-            '--alpha', action='store', type=float, dest='alpha', default=None,
-            help='Artificial viscosity coefficient (0 switches it off).')
-        group.add_argument(
-            '--delta', action='store', type=float, dest='delta', default=None,
-            help='Density diffusion coefficient (0 switches it off).')
+        if self.fluids:
+            group.add_argument(
+                '--alpha', action='store', type=float, dest='alpha',
+                default=None,
+                help='Artificial viscosity coefficient (0 switches it off).')
+            group.add_argument(
+                '--delta', action='store', type=float, dest='delta',
+                default=None,
+                help='Density diffusion coefficient (0 switches it off).')
         group.add_argument(
             '--kernel', action='store', type=str, dest='kernel', default=None,
             help='SPH kernel, one of %s.' % ', '.join(KERNELS))
 
     def consume_user_options(self, options):
-        given = {k: getattr(options, k) for k in ('alpha', 'delta', 'kernel')
-                 if getattr(options, k) is not None}
-        self.configure(**given)
+        given = {k: getattr(options, k, None)
+                 for k in ('alpha', 'delta', 'kernel')}
+        self.configure(**{k: v for k, v in given.items() if v is not None})
 
     # ------------------------------------------------------------------
     # Time step and solver
     def time_step_limits(self):
+        """Fluid limits (eq. 45); the DEM limit is added by
+        :meth:`setup_properties` once the spheres are known."""
+        if not self.fluids:
+            return {}
         g = sum(c * c for c in self.gravity) ** 0.5
         u_max = 0.1 * self.c0 if self.u_max is None else self.u_max
         return fluid_time_step_limits(self.h0, self.c0, u_max, self.nu, g)
 
-    def time_step(self):
-        return min(self.time_step_limits().values())
+    def time_step(self, spheres=None):
+        limits = self.time_step_limits()
+        if spheres is not None:
+            limits['dem_contact'] = self.dem_time_step(spheres)
+        return min(limits.values())
+
+    def dem_time_step(self, pa):
+        """Hertz contact time of the stiffest, fastest pair over
+        ``steps_per_contact``: the smallest, lightest spheres of the stiffest
+        material meeting each other, or a plane wall, at ``v_max``."""
+        c = self.contact
+        rad, m = pa.rad.min(), pa.m.min()
+        stiff = Material(pa.E.max(), pa.poisson[np.argmax(pa.E)])
+        times = [hertz_contact_time(effective_modulus(stiff, stiff),
+                                    0.5 * rad, 0.5 * m, c.v_max)]
+        if c.planes:
+            times.append(hertz_contact_time(
+                effective_modulus(stiff, c.wall_material), rad, m, c.v_max))
+        return min(times) / c.steps_per_contact
 
     def get_kernel(self):
         return getattr(kernels, self.kernel)(dim=self.dim)
@@ -142,10 +259,13 @@ class SPHDEMScheme(Scheme):
                          extra_steppers=None, **kw):
         from pysph.solver.solver import Solver
         steppers = {name: FluidStep() for name in self.fluids}
+        steppers.update({name: SphereStep() for name in self.spheres})
         steppers.update(extra_steppers or {})
         cls = integrator_cls or KickDriftKickIntegrator
-        kw.setdefault('dt', self.time_step())
-        print('sph_dem: ' + describe_time_step(self.time_step_limits()))
+        limits = self.time_step_limits()
+        if limits:
+            kw.setdefault('dt', min(limits.values()))
+            print('sph_dem: ' + describe_time_step(limits))
         self.solver = Solver(
             dim=self.dim, integrator=cls(**steppers),
             kernel=kernel or self.get_kernel(), **kw
@@ -154,8 +274,10 @@ class SPHDEMScheme(Scheme):
     # ------------------------------------------------------------------
     # Equations
     def get_equations(self):
-        return MultiStageEquations([self._continuity_stage(),
-                                    self._force_stage()])
+        forces = self._force_stage()
+        if not self.fluids:
+            return forces
+        return MultiStageEquations([self._continuity_stage(), forces])
 
     def _continuity_stage(self):
         sources = self.fluids + self.walls
@@ -170,10 +292,12 @@ class SPHDEMScheme(Scheme):
         return [Group(equations=eqs)]
 
     def _force_stage(self):
-        groups = [Group(equations=[
-            LinearEOS(dest=f, sources=None, rho0=self.rho0, c0=self.c0)
-            for f in self.fluids
-        ], real=False)]
+        groups = []
+        if self.fluids:
+            groups.append(Group(equations=[
+                LinearEOS(dest=f, sources=None, rho0=self.rho0, c0=self.c0)
+                for f in self.fluids
+            ], real=False))
         gx, gy, gz = self.gravity
         if self.walls:
             groups.append(Group(equations=[
@@ -181,7 +305,10 @@ class SPHDEMScheme(Scheme):
                                c0=self.c0, gx=gx, gy=gy, gz=gz)
                 for w in self.walls
             ], real=False))
-        groups.append(Group(equations=self._momentum_equations()))
+        if self.fluids:
+            groups.append(Group(equations=self._momentum_equations()))
+        if self.spheres:
+            groups.append(Group(equations=self._contact_equations()))
         return groups
 
     def _momentum_equations(self):
@@ -204,15 +331,84 @@ class SPHDEMScheme(Scheme):
                                      gz=gz))
         return eqs
 
+    def _contact_equations(self):
+        c = self.contact
+        gx, gy, gz = self.gravity
+        eqs = []
+        for s in self.spheres:
+            eqs.append(DEMBodyForce(dest=s, sources=None, gx=gx, gy=gy,
+                                    gz=gz))
+            alpha = hertz_damping_coefficient(c.restitution)
+            if c.friction > 0.0:
+                eqs.append(HertzMindlinSphereContact(
+                    dest=s, sources=self.spheres, alpha=alpha,
+                    beta_t=tangential_damping_coefficient(c.restitution),
+                    mu=c.friction, n_slots=c.n_slots))
+            else:
+                eqs.append(HertzSphereContact(dest=s, sources=self.spheres,
+                                              alpha=alpha))
+            alpha_w = hertz_damping_coefficient(c.wall_restitution)
+            wall = dict(E_wall=c.wall_material.E if c.planes else 0.0,
+                        poisson_wall=c.wall_material.nu if c.planes else 0.0)
+            for k, plane in enumerate(c.planes):
+                if c.wall_friction > 0.0:
+                    eqs.append(HertzMindlinPlaneContact(
+                        dest=s, sources=None, k=k, n_planes=len(c.planes),
+                        point=plane.point, normal=plane.normal, alpha=alpha_w,
+                        beta_t=tangential_damping_coefficient(
+                            c.wall_restitution),
+                        mu=c.wall_friction, **wall))
+                else:
+                    eqs.append(HertzPlaneContact(
+                        dest=s, sources=None, point=plane.point,
+                        normal=plane.normal, alpha=alpha_w, **wall))
+        return eqs
+
     # ------------------------------------------------------------------
     # Particle properties: the one place where they are declared
     def setup_properties(self, particles, clean=True):
+        """Give each array the properties its equations use. For spheres
+        this also sets ``I_inv`` and ``h`` from ``rad`` and ``m`` (disk in
+        2D, sphere in 3D), adds the tangential-history arrays only with
+        friction, and lowers the solver's time step to the DEM limit."""
         for pa in particles:
             if pa.name in self.fluids:
-                props, output = FLUID_PROPS, FLUID_OUTPUT
+                self._ensure_properties(pa, FLUID_PROPS, clean)
+                pa.set_output_arrays(list(FLUID_OUTPUT))
             elif pa.name in self.walls:
-                props, output = WALL_PROPS, WALL_OUTPUT
-            else:
-                continue
-            self._ensure_properties(pa, props, clean)
-            pa.set_output_arrays(list(output))
+                self._ensure_properties(pa, WALL_PROPS, clean)
+                pa.set_output_arrays(list(WALL_OUTPUT))
+            elif pa.name in self.spheres:
+                self._setup_spheres(pa, clean)
+
+    def _setup_spheres(self, pa, clean):
+        c = self.contact
+        props = list(SPHERE_PROPS)
+        if c.friction > 0.0:
+            props += [{'name': 'tng_id', 'type': 'int', 'stride': c.n_slots,
+                       'default': -1},
+                      {'name': 'tng_seen', 'type': 'int',
+                       'stride': c.n_slots},
+                      {'name': 'tng_n', 'type': 'int'},
+                      {'name': 'contact_overflow', 'type': 'int'}]
+            props += [{'name': n, 'stride': c.n_slots}
+                      for n in ('tng_x', 'tng_y', 'tng_z')]
+        if c.planes and c.wall_friction > 0.0:
+            props += [{'name': n, 'stride': len(c.planes)}
+                      for n in ('tw_x', 'tw_y', 'tw_z')]
+        self._ensure_properties(pa, props, clean)
+        require_positive('rad', pa.rad.min() if pa.get_number_of_particles()
+                         else 1.0, 'Every sphere needs a radius.')
+        shape = 0.5 if self.dim == 2 else 0.4
+        pa.I_inv[:] = 1.0 / (shape * pa.m * pa.rad ** 2)
+        # The neighbour search finds pairs closer than the support of the
+        # larger sphere; make that support its diameter: any touching pair.
+        pa.h[:] = 2.0 * pa.rad / self.get_kernel().radius_scale
+        pa.set_output_arrays(list(SPHERE_OUTPUT))
+        if self.solver is not None and pa.get_number_of_particles():
+            dt = self.time_step(spheres=pa)
+            if dt < self.solver.dt or not self.fluids:
+                self.solver.dt = dt
+            print('sph_dem: DEM time step %.4e s (Hertz contact time at '
+                  'v_max = %g m/s over %d)' % (self.dem_time_step(pa),
+                                               c.v_max, c.steps_per_contact))

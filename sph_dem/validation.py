@@ -78,6 +78,13 @@ class Watchdog:
                         '%d non-finite values of %r in %r at t = %.6g s: the '
                         'run went unstable; try a smaller --timestep.'
                         % (bad, prop, pa.name, t))
+            if 'contact_overflow' in pa.properties and \
+                    np.any(pa.contact_overflow[real]):
+                raise SimulationUnstable(
+                    'a sphere of %r has more simultaneous contacts than its '
+                    '%d tangential-history slots at t = %.6g s: raise '
+                    'ContactModel(n_slots=...).'
+                    % (pa.name, pa.stride.get('tng_id', 0), t))
             if pa.name in self.bounds:
                 lo, hi = self.bounds[pa.name]
                 for axis, (a, b) in zip('xyz', zip(lo, hi)):

@@ -1,0 +1,116 @@
+r"""Materials and the pair properties of Hertz-Mindlin contact.
+
+.. math::
+    \frac{1}{E^*} = \frac{1-\nu_i^2}{E_i} + \frac{1-\nu_j^2}{E_j}, \quad
+    \frac{1}{G^*} = \frac{2-\nu_i}{G_i} + \frac{2-\nu_j}{G_j}, \quad
+    \frac{1}{R^*} = \frac{1}{R_i} + \frac{1}{R_j}, \quad
+    \frac{1}{m^*} = \frac{1}{m_i} + \frac{1}{m_j}
+
+with :math:`G = E / (2 (1 + \nu))`; a plane wall has infinite radius and
+mass, so there :math:`R^* = R_i` and :math:`m^* = m_i`.
+"""
+
+from dataclasses import dataclass
+from functools import lru_cache
+from math import log, pi, sqrt
+
+import numpy as np
+from scipy.integrate import solve_ivp
+from scipy.optimize import brentq
+
+from .validation import require_non_negative, require_positive
+
+
+@dataclass(frozen=True)
+class Material:
+    """An elastic solid: Young's modulus E [Pa], Poisson ratio nu, density
+    rho [kg/m^3]."""
+    E: float
+    nu: float
+    rho: float = 0.0
+
+    def __post_init__(self):
+        require_positive('E', self.E, 'Give Young\'s modulus in Pa.')
+        if not 0.0 <= self.nu < 0.5:
+            raise ValueError('nu (Poisson ratio) must be in [0, 0.5), got %r'
+                             % (self.nu,))
+        require_non_negative('rho', self.rho)
+
+    @property
+    def G(self):
+        return self.E / (2.0 * (1.0 + self.nu))
+
+
+def effective_modulus(a, b):
+    return 1.0 / ((1 - a.nu ** 2) / a.E + (1 - b.nu ** 2) / b.E)
+
+
+def effective_shear_modulus(a, b):
+    return 1.0 / ((2 - a.nu) / a.G + (2 - b.nu) / b.G)
+
+
+def harmonic(a, b=np.inf):
+    """a b / (a + b), with b = inf giving a (wall: infinite radius/mass)."""
+    return a if np.isinf(b) else a * b / (a + b)
+
+
+def hertz_contact_time(E_star, R_star, m_star, v):
+    """Duration of an elastic Hertz impact at relative normal speed v."""
+    return 2.868 * (m_star ** 2 / (R_star * E_star ** 2 * v)) ** 0.2
+
+
+def hertz_max_overlap(E_star, R_star, m_star, v):
+    return (15 * m_star * v ** 2 / (16 * E_star * sqrt(R_star))) ** 0.4
+
+
+# ----------------------------------------------------------------------------
+# Restitution
+
+def _restitution_of(alpha):
+    r"""Restitution of the dimensionless Hertz impact with damping
+
+    .. math:: x'' = -\max(0,\; x^{3/2} + \alpha\, x^{1/4} x'),
+              \quad x(0) = 0,\ x'(0) = 1,
+
+    returned as the speed of separation. It does not depend on the impact
+    speed, masses or moduli: every dimensional impact with
+    :math:`F_n = k_n\delta^{3/2} + \alpha \sqrt{m^* k_n}\,\delta^{1/4}\dot\delta`
+    reduces to it.
+    """
+    def rhs(t, s):
+        x, v = max(s[0], 0.0), s[1]
+        return [v, -max(0.0, x ** 1.5 + alpha * x ** 0.25 * v)]
+
+    def back_at_zero(t, s):
+        return s[0]
+    back_at_zero.terminal = True
+    back_at_zero.direction = -1
+    sol = solve_ivp(rhs, (0.0, 50.0), [1e-12, 1.0], events=back_at_zero,
+                    rtol=1e-11, atol=1e-13, max_step=0.01)
+    return -sol.y_events[0][0][1]
+
+
+@lru_cache(maxsize=None)
+def hertz_damping_coefficient(e):
+    r"""The dimensionless normal damping :math:`\alpha` that gives exactly
+    the restitution ``e`` with the Hertz law with :math:`\delta^{1/4}`
+    damping (Tsuji et al. 1992 form). Solved once numerically from
+    :func:`_restitution_of`: the closed forms used by other codes
+    (:math:`\beta = \ln e / \sqrt{\ln^2 e + \pi^2}` from the linear spring)
+    give restitutions several per cent off the requested one.
+    """
+    if not 0.0 < e <= 1.0:
+        raise ValueError('restitution must be in (0, 1], got %r' % (e,))
+    if e == 1.0:
+        return 0.0
+    return brentq(lambda a: _restitution_of(a) - e, 0.0, 20.0, xtol=1e-12)
+
+
+def tangential_damping_coefficient(e):
+    r"""Tangential damping factor :math:`2\sqrt{5/6}\,|\beta|`,
+    :math:`\beta = \ln e / \sqrt{\ln^2 e + \pi^2}` (Tsuji et al. 1992), so
+    that :math:`\gamma_t = 2\sqrt{5/6}|\beta|\sqrt{m^* k_t}`."""
+    if e >= 1.0:
+        return 0.0
+    beta = log(e) / sqrt(log(e) ** 2 + pi ** 2)
+    return 2.0 * sqrt(5.0 / 6.0) * abs(beta)
