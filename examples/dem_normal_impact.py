@@ -59,6 +59,9 @@ class NormalImpact(SPHDEMApplication):
                            help='2 (disks of unit depth) or 3 (spheres).')
         group.add_argument('--speed', type=float, default=10.0,
                            help='Speed of each sphere towards the other [m/s].')
+        group.add_argument('--restitution', type=float, default=1.0,
+                           help='Coefficient of restitution (1 = elastic, '
+                           'the Chung & Ooi case).')
         group.add_argument('--steps-per-contact', type=int, default=50,
                            dest='steps_per_contact',
                            help='Time steps per Hertz contact time.')
@@ -69,7 +72,8 @@ class NormalImpact(SPHDEMApplication):
         require_positive('--speed', o.speed)
         require_positive('--steps-per-contact', o.steps_per_contact)
         self.scheme.configure(dim=o.dim, contact=ContactModel(
-            v_max=2 * o.speed, steps_per_contact=o.steps_per_contact))
+            restitution=o.restitution, v_max=2 * o.speed,
+            steps_per_contact=o.steps_per_contact))
 
     def create_scheme(self):
         return SPHDEMScheme(dim=3, spheres=['spheres'],
@@ -92,7 +96,8 @@ class NormalImpact(SPHDEMApplication):
         pa = sphere_array('spheres', xc, R, GLASS, o.dim,
                           u=np.array([o.speed, -o.speed]))
         self.scheme.setup_properties([pa])
-        self.history = {'t': [], 'overlap': [], 'force': []}
+        self.history = {'t': [], 'overlap': [], 'force': [],
+                        'relative_speed': []}
         self.watchdog = Watchdog({'spheres': ([-1.0] * o.dim, [1.0] * o.dim)})
         return [pa]
 
@@ -102,6 +107,7 @@ class NormalImpact(SPHDEMApplication):
         self.history['t'].append(solver.t)
         self.history['overlap'].append(2 * R - (pa.x[1] - pa.x[0]))
         self.history['force'].append(pa.fx[1])
+        self.history['relative_speed'].append(pa.u[1] - pa.u[0])
 
     def post_process(self, info_fname):
         history = os.path.join(self.output_dir, 'history.npz')
@@ -120,7 +126,11 @@ class NormalImpact(SPHDEMApplication):
         sim = {'overlap_max': h['overlap'].max(),
                'force_max': h['force'].max(),
                'contact_time': contact_duration(h['t'], h['overlap'])}
+        if o.restitution < 1.0:
+            exact = {}
         errors = {'%s_rel' % k: abs(sim[k] / exact[k] - 1) for k in exact}
+        restitution = h['relative_speed'][-1] / v
+        errors['restitution_rel'] = abs(restitution / o.restitution - 1)
         t0 = contact_start(h['t'], h['overlap'])
         curves = {
             'force_vs_overlap': {'overlap_um': 1e6 * h['overlap'][touching],
@@ -130,12 +140,13 @@ class NormalImpact(SPHDEMApplication):
             'hertz_closed_form': {'time_us': 1e6 * t_ref,
                                   'overlap_um': 1e6 * d_ref,
                                   'force_kN': 1e-3 * f_ref}}
-        path = self.save_results(errors, curves, simulated=sim, exact=exact)
+        path = self.save_results(errors, curves, simulated=sim, exact=exact,
+                                 restitution_measured=restitution)
         self._plot(curves)
-        print('Normal impact: %s' % ', '.join(
-            '%s %.4g (exact %.4g, error %.3f %%)' % (k, sim[k], exact[k],
-                                                    100 * errors[k + '_rel'])
-            for k in exact))
+        print('Normal impact: %s; restitution %.5f (requested %g)' % (
+            ', '.join('%s %.4g (exact %.4g, error %.3f %%)' % (
+                k, sim[k], exact[k], 100 * errors[k + '_rel'])
+                for k in exact), restitution, o.restitution))
         return path
 
     def _plot(self, curves):

@@ -33,6 +33,13 @@ force). Forces on *j* are equal and opposite because *j* integrates the
 opposite history. Torque on *i*: :math:`(-R_i\mathbf{n}) \times
 \mathbf{F}_t`.
 
+Velocities in the contact laws are the end-of-step predictions
+``up, vp, wp`` and ``wxp, wyp, wzp`` set by
+:class:`sph_dem.integrator.SphereStep` (half-step velocity plus half a step
+of the previous force): the half-step velocity itself lags by half a step,
+which made the measured restitution of a strongly damped impact (e = 0.1)
+4-6 % low at 50 steps per contact.
+
 The sphere-sphere history lives in ``n_slots`` slots per sphere:
 ``tng_id`` holds the partner's ``gid``, ``tng_x, tng_y, tng_z`` its
 displacement and ``tng_seen`` whether it touched this step; the history
@@ -134,7 +141,8 @@ class HertzSphereContact(Equation):
         return [hertz_normal_force]
 
     def loop(self, d_idx, s_idx, d_rad, s_rad, d_m, s_m, d_E, s_E,
-             d_poisson, s_poisson, d_fx, d_fy, d_fz, XIJ, VIJ, RIJ):
+             d_poisson, s_poisson, d_up, d_vp, d_wp, s_up, s_vp, s_wp,
+             d_fx, d_fy, d_fz, XIJ, RIJ):
         overlap = d_rad[d_idx] + s_rad[s_idx] - RIJ
         if overlap > 0.0 and RIJ > 1e-12:
             nx = XIJ[0] / RIJ
@@ -146,7 +154,9 @@ class HertzSphereContact(Equation):
                                                      s_rad[s_idx])
             m_star = d_m[d_idx] * s_m[s_idx] / (d_m[d_idx] + s_m[s_idx])
             kn = 4.0 / 3.0 * e_star * sqrt(r_star)
-            vn = VIJ[0] * nx + VIJ[1] * ny + VIJ[2] * nz
+            vn = ((d_up[d_idx] - s_up[s_idx]) * nx +
+                  (d_vp[d_idx] - s_vp[s_idx]) * ny +
+                  (d_wp[d_idx] - s_wp[s_idx]) * nz)
             fn = hertz_normal_force(overlap, vn, kn,
                                     self.alpha * sqrt(m_star * kn))
             d_fx[d_idx] += fn * nx
@@ -188,10 +198,11 @@ class HertzMindlinSphereContact(Equation):
             d_tng_seen[d_idx * self.n_slots + i] = 0
 
     def loop(self, d_idx, s_idx, d_rad, s_rad, d_m, s_m, d_E, s_E,
-             d_poisson, s_poisson, d_wx, d_wy, d_wz, s_wx, s_wy, s_wz,
+             d_poisson, s_poisson, d_up, d_vp, d_wp, s_up, s_vp, s_wp,
+             d_wxp, d_wyp, d_wzp, s_wxp, s_wyp, s_wzp,
              d_fx, d_fy, d_fz, d_tx, d_ty, d_tz, s_gid, d_tng_id,
              d_tng_x, d_tng_y, d_tng_z, d_tng_seen, d_tng_n,
-             d_contact_overflow, XIJ, VIJ, RIJ, dt):
+             d_contact_overflow, XIJ, RIJ, dt):
         i, slot, start = declare('int', 3)
         ft = declare('matrix(3)')
         overlap = d_rad[d_idx] + s_rad[s_idx] - RIJ
@@ -202,12 +213,15 @@ class HertzMindlinSphereContact(Equation):
             ri = d_rad[d_idx]
             rj = s_rad[s_idx]
             # Contact-point velocity: v_i - v_j + w_i x (-ri n) - w_j x (rj n)
-            vcx = VIJ[0] - ri * (d_wy[d_idx] * nz - d_wz[d_idx] * ny) - \
-                rj * (s_wy[s_idx] * nz - s_wz[s_idx] * ny)
-            vcy = VIJ[1] - ri * (d_wz[d_idx] * nx - d_wx[d_idx] * nz) - \
-                rj * (s_wz[s_idx] * nx - s_wx[s_idx] * nz)
-            vcz = VIJ[2] - ri * (d_wx[d_idx] * ny - d_wy[d_idx] * nx) - \
-                rj * (s_wx[s_idx] * ny - s_wy[s_idx] * nx)
+            vcx = d_up[d_idx] - s_up[s_idx] - \
+                ri * (d_wyp[d_idx] * nz - d_wzp[d_idx] * ny) - \
+                rj * (s_wyp[s_idx] * nz - s_wzp[s_idx] * ny)
+            vcy = d_vp[d_idx] - s_vp[s_idx] - \
+                ri * (d_wzp[d_idx] * nx - d_wxp[d_idx] * nz) - \
+                rj * (s_wzp[s_idx] * nx - s_wxp[s_idx] * nz)
+            vcz = d_wp[d_idx] - s_wp[s_idx] - \
+                ri * (d_wxp[d_idx] * ny - d_wyp[d_idx] * nx) - \
+                rj * (s_wxp[s_idx] * ny - s_wyp[s_idx] * nx)
             vn = vcx * nx + vcy * ny + vcz * nz
             vtx = vcx - vn * nx
             vty = vcy - vn * ny
@@ -301,7 +315,7 @@ class HertzPlaneContact(Equation):
     def _get_helpers_(self):
         return [hertz_normal_force]
 
-    def loop(self, d_idx, d_x, d_y, d_z, d_u, d_v, d_w, d_rad, d_m, d_E,
+    def loop(self, d_idx, d_x, d_y, d_z, d_up, d_vp, d_wp, d_rad, d_m, d_E,
              d_poisson, d_fx, d_fy, d_fz):
         overlap = d_rad[d_idx] - ((d_x[d_idx] - self.px) * self.nx +
                                   (d_y[d_idx] - self.py) * self.ny +
@@ -311,8 +325,8 @@ class HertzPlaneContact(Equation):
             e_star = 1.0 / ((1.0 - pi * pi) / d_E[d_idx] +
                             (1.0 - self.poisson_wall ** 2) / self.E_wall)
             kn = 4.0 / 3.0 * e_star * sqrt(d_rad[d_idx])
-            vn = (d_u[d_idx] * self.nx + d_v[d_idx] * self.ny +
-                  d_w[d_idx] * self.nz)
+            vn = (d_up[d_idx] * self.nx + d_vp[d_idx] * self.ny +
+                  d_wp[d_idx] * self.nz)
             fn = hertz_normal_force(overlap, vn, kn,
                                     self.alpha * sqrt(d_m[d_idx] * kn))
             d_fx[d_idx] += fn * self.nx
@@ -346,9 +360,9 @@ class HertzMindlinPlaneContact(Equation):
         return [hertz_normal_force, rotate_onto_plane,
                 mindlin_tangential_force]
 
-    def loop(self, d_idx, d_x, d_y, d_z, d_u, d_v, d_w, d_wx, d_wy, d_wz,
-             d_rad, d_m, d_E, d_poisson, d_fx, d_fy, d_fz, d_tx, d_ty, d_tz,
-             d_tw_x, d_tw_y, d_tw_z, dt):
+    def loop(self, d_idx, d_x, d_y, d_z, d_up, d_vp, d_wp, d_wxp, d_wyp,
+             d_wzp, d_rad, d_m, d_E, d_poisson, d_fx, d_fy, d_fz, d_tx, d_ty,
+             d_tz, d_tw_x, d_tw_y, d_tw_z, dt):
         slot = declare('int')
         ft = declare('matrix(3)')
         slot = d_idx * self.n_planes + self.k
@@ -365,9 +379,9 @@ class HertzMindlinPlaneContact(Equation):
             d_tw_z[slot] = 0.0
         else:
             # Contact-point velocity v_i + w_i x (-ri n); the wall is at rest.
-            vcx = d_u[d_idx] - ri * (d_wy[d_idx] * nz - d_wz[d_idx] * ny)
-            vcy = d_v[d_idx] - ri * (d_wz[d_idx] * nx - d_wx[d_idx] * nz)
-            vcz = d_w[d_idx] - ri * (d_wx[d_idx] * ny - d_wy[d_idx] * nx)
+            vcx = d_up[d_idx] - ri * (d_wyp[d_idx] * nz - d_wzp[d_idx] * ny)
+            vcy = d_vp[d_idx] - ri * (d_wzp[d_idx] * nx - d_wxp[d_idx] * nz)
+            vcz = d_wp[d_idx] - ri * (d_wxp[d_idx] * ny - d_wyp[d_idx] * nx)
             vn = vcx * nx + vcy * ny + vcz * nz
             vtx = vcx - vn * nx
             vty = vcy - vn * ny

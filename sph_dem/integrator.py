@@ -100,7 +100,12 @@ class SphereStep(IntegratorStep):
     :math:`\mathbf{v} \mathrel{+}= \tfrac{\Delta t}{2}\mathbf{F}/m`,
     :math:`\boldsymbol{\omega} \mathrel{+}= \tfrac{\Delta t}{2}
     \mathbf{T}/I` (isotropic inertia, ``I_inv = 1/I``), drift of the centre.
-    A sphere needs no orientation for its contacts."""
+    A sphere needs no orientation for its contacts.
+
+    After the drift it predicts the end-of-step velocities
+    :math:`\mathbf{v}^{n+1} \approx \mathbf{v}^{n+1/2} +
+    \tfrac{\Delta t}{2}\mathbf{F}^n/m` (and likewise the spin) in ``up, vp,
+    wp, wxp, wyp, wzp``, which the damping and tangential laws use."""
 
     def stage1(self, d_idx, d_u, d_v, d_w, d_fx, d_fy, d_fz, d_m, d_wx,
                d_wy, d_wz, d_tx, d_ty, d_tz, d_I_inv, dt):
@@ -113,10 +118,20 @@ class SphereStep(IntegratorStep):
         d_wy[d_idx] += dtb2i * d_ty[d_idx]
         d_wz[d_idx] += dtb2i * d_tz[d_idx]
 
-    def stage2(self, d_idx, d_x, d_y, d_z, d_u, d_v, d_w, dt):
+    def stage2(self, d_idx, d_x, d_y, d_z, d_u, d_v, d_w, d_fx, d_fy, d_fz,
+               d_m, d_wx, d_wy, d_wz, d_tx, d_ty, d_tz, d_I_inv, d_up, d_vp,
+               d_wp, d_wxp, d_wyp, d_wzp, dt):
         d_x[d_idx] += dt * d_u[d_idx]
         d_y[d_idx] += dt * d_v[d_idx]
         d_z[d_idx] += dt * d_w[d_idx]
+        dtb2m = 0.5 * dt / d_m[d_idx]
+        dtb2i = 0.5 * dt * d_I_inv[d_idx]
+        d_up[d_idx] = d_u[d_idx] + dtb2m * d_fx[d_idx]
+        d_vp[d_idx] = d_v[d_idx] + dtb2m * d_fy[d_idx]
+        d_wp[d_idx] = d_w[d_idx] + dtb2m * d_fz[d_idx]
+        d_wxp[d_idx] = d_wx[d_idx] + dtb2i * d_tx[d_idx]
+        d_wyp[d_idx] = d_wy[d_idx] + dtb2i * d_ty[d_idx]
+        d_wzp[d_idx] = d_wz[d_idx] + dtb2i * d_tz[d_idx]
 
     def stage3(self, d_idx, d_u, d_v, d_w, d_fx, d_fy, d_fz, d_m, d_wx,
                d_wy, d_wz, d_tx, d_ty, d_tz, d_I_inv, dt):

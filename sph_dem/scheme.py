@@ -51,7 +51,8 @@ WALL_OUTPUT = ('x', 'y', 'z', 'u', 'v', 'w', 'm', 'h', 'rho', 'p',
                'gid', 'pid', 'tag')
 SPHERE_PROPS = ('x', 'y', 'z', 'u', 'v', 'w', 'm', 'h', 'rho', 'rad',
                 'I_inv', 'E', 'poisson', 'wx', 'wy', 'wz', 'fx', 'fy', 'fz',
-                'tx', 'ty', 'tz', 'gid', 'pid', 'tag')
+                'tx', 'ty', 'tz', 'up', 'vp', 'wp', 'wxp', 'wyp', 'wzp',
+                'gid', 'pid', 'tag')
 SPHERE_OUTPUT = ('x', 'y', 'z', 'u', 'v', 'w', 'wx', 'wy', 'wz', 'fx', 'fy',
                  'fz', 'm', 'rad', 'h', 'gid', 'pid', 'tag')
 
@@ -401,6 +402,8 @@ class SPHDEMScheme(Scheme):
                          else 1.0, 'Every sphere needs a radius.')
         shape = 0.5 if self.dim == 2 else 0.4
         pa.I_inv[:] = 1.0 / (shape * pa.m * pa.rad ** 2)
+        for v in ('u', 'v', 'w', 'wx', 'wy', 'wz'):
+            pa.get(v + 'p')[:] = pa.get(v)
         # The neighbour search finds pairs closer than the support of the
         # larger sphere; make that support its diameter: any touching pair.
         pa.h[:] = 2.0 * pa.rad / self.get_kernel().radius_scale
