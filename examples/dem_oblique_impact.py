@@ -15,7 +15,7 @@ import os
 
 import numpy as np
 
-from sph_dem.analysis import refdata_dir, rms
+from sph_dem.analysis import load_output, output_files, refdata_dir, rms
 from sph_dem.app import SPHDEMApplication
 from sph_dem.geometry import sphere_array
 from sph_dem.materials import (Material, effective_modulus,
@@ -91,8 +91,7 @@ class ObliqueImpact(SPHDEMApplication):
     def post_process(self, info_fname):
         self.read_info(info_fname)
         o = self.options
-        from sph_dem.analysis import load_output, output_files
-        arrays, _ = load_output(output_files(self.output_dir)[-1])
+        arrays, _ = load_output(output_files(self.output_dir, self.fname)[-1])
         pa = arrays['spheres']
         theta = np.radians(self.angles)
         vt0, vn0 = o.speed * np.sin(theta), o.speed * np.cos(theta)

@@ -97,7 +97,7 @@ class HydrostaticTank(SPHDEMApplication):
         H, dx = o.height, o.dx
         p_scale = RHO0 * G * H
         t, p_bottom, u_max, y_top = [], [], [], []
-        for fname in output_files(self.output_dir):
+        for fname in output_files(self.output_dir, self.fname):
             arrays, data = load_output(fname)
             fluid, wall = arrays['fluid'], arrays['wall']
             bottom = ((np.abs(wall.y + 0.5 * dx) < 1e-9 * max(1.0, H)) &

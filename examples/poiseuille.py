@@ -87,7 +87,7 @@ class Poiseuille(SPHDEMApplication):
         force = 8.0 * o.nu * o.u_max / L ** 2
         errors, curves = {}, {}
         y_ref = np.linspace(0.0, L, 201)
-        for fname in output_files(self.output_dir)[1:]:
+        for fname in output_files(self.output_dir, self.fname)[1:]:
             arrays, data = load_output(fname)
             t = float(data['t'])
             fluid = arrays['fluid']

@@ -27,9 +27,11 @@ def refdata_dir(benchmark):
     return path
 
 
-def output_files(output_dir):
-    """The PySPH output files of a run, in time order."""
-    return get_files(output_dir)
+def output_files(output_dir, fname=None):
+    """The PySPH output files of a run (of ``fname``, the script's name, if
+    given, so that other runs in the same folder are ignored), in time
+    order."""
+    return get_files(output_dir, fname)
 
 
 def load_output(fname):
@@ -65,9 +67,9 @@ def _jsonable(value):
     return value
 
 
-def run_summary(output_dir, info_fname):
+def run_summary(output_dir, info_fname, fname=None):
     """Particle count, step count and solve wall time of a finished run."""
-    files = output_files(output_dir)
+    files = output_files(output_dir, fname)
     arrays, solver_data = load_output(files[-1])
     n_particles = int(sum(pa.get_number_of_particles()
                           for pa in arrays.values()))

@@ -58,9 +58,8 @@ class SPHDEMApplication(Application):
             self._write_info(self.info_filename, completed=False,
                              cpu_time=0.0)
             write_results(self.output_dir, self.case, self.parameters(),
-                          run_summary(self.output_dir, self.info_filename),
-                          errors={}, curves={}, status='unstable',
-                          message=str(exc))
+                          self._summary(), errors={}, curves={},
+                          status='unstable', message=str(exc))
             raise SystemExit('sph_dem: run stopped: %s Outputs so far are in '
                              '%s' % (exc, self.output_dir))
         self.post_process(self.info_filename)
@@ -70,7 +69,9 @@ class SPHDEMApplication(Application):
         return {k: v for k, v in vars(self.options).items()
                 if isinstance(v, (int, float, str, bool, type(None)))}
 
+    def _summary(self):
+        return run_summary(self.output_dir, self.info_filename, self.fname)
+
     def save_results(self, errors, curves, **extra):
-        summary = run_summary(self.output_dir, self.info_filename)
         return write_results(self.output_dir, self.case, self.parameters(),
-                             summary, errors, curves, **extra)
+                             self._summary(), errors, curves, **extra)

@@ -41,7 +41,8 @@ which made the measured restitution of a strongly damped impact (e = 0.1)
 4-6 % low at 50 steps per contact.
 
 The sphere-sphere history lives in ``n_slots`` slots per sphere:
-``tng_id`` holds the partner's ``gid``, ``tng_x, tng_y, tng_z`` its
+``tng_id`` holds the partner's ``dem_id`` (a per-sphere serial number set
+by the scheme; PySPH's ``gid`` is only set in parallel runs), ``tng_x, tng_y, tng_z`` its
 displacement and ``tng_seen`` whether it touched this step; the history
 against plane wall *k* is slot *k* of ``tw_x, tw_y, tw_z``. A
 slot is taken on first touch and freed on separation; a sphere with more
@@ -200,7 +201,7 @@ class HertzMindlinSphereContact(Equation):
     def loop(self, d_idx, s_idx, d_rad, s_rad, d_m, s_m, d_E, s_E,
              d_poisson, s_poisson, d_up, d_vp, d_wp, s_up, s_vp, s_wp,
              d_wxp, d_wyp, d_wzp, s_wxp, s_wyp, s_wzp,
-             d_fx, d_fy, d_fz, d_tx, d_ty, d_tz, s_gid, d_tng_id,
+             d_fx, d_fy, d_fz, d_tx, d_ty, d_tz, s_dem_id, d_tng_id,
              d_tng_x, d_tng_y, d_tng_z, d_tng_seen, d_tng_n,
              d_contact_overflow, XIJ, RIJ, dt):
         i, slot, start = declare('int', 3)
@@ -244,13 +245,13 @@ class HertzMindlinSphereContact(Equation):
             start = d_idx * self.n_slots
             slot = -1
             for i in range(d_tng_n[d_idx]):
-                if d_tng_id[start + i] == s_gid[s_idx]:
+                if d_tng_id[start + i] == s_dem_id[s_idx]:
                     slot = start + i
             if slot < 0:
                 if d_tng_n[d_idx] < self.n_slots:
                     slot = start + d_tng_n[d_idx]
                     d_tng_n[d_idx] += 1
-                    d_tng_id[slot] = s_gid[s_idx]
+                    d_tng_id[slot] = s_dem_id[s_idx]
                     d_tng_x[slot] = 0.0
                     d_tng_y[slot] = 0.0
                     d_tng_z[slot] = 0.0

@@ -86,6 +86,9 @@ def particle_array(name, coords, dx, rho, hdx, **props):
 def sphere_array(name, centres, radius, material, dim, **props):
     """DEM spheres (disks of unit depth in 2D) of one material.
 
+    (Every property given to PySPH's ``get_particle_array`` must be a full
+    array: a scalar becomes a one-element array and corrupts memory.)
+
     ``centres`` is a list of coordinate arrays (one per axis, ``dim`` of
     them); ``radius`` a number or an array. Mass is ``rho`` times the volume
     (4/3 pi R^3) or, in 2D, the area (pi R^2); the scheme's
@@ -99,7 +102,8 @@ def sphere_array(name, centres, radius, material, dim, **props):
     volume = 4.0 / 3.0 * np.pi * rad ** 3 if dim == 3 else np.pi * rad ** 2
     xyz = dict(zip(AXES, [np.asarray(c, float) for c in centres]))
     pa = get_particle_array(name=name, m=material.rho * volume,
-                            rho=material.rho, h=rad, **xyz, **props)
+                            rho=np.full(n, float(material.rho)), h=rad,
+                            **xyz, **props)
     for prop, value in (('rad', rad), ('E', material.E),
                         ('poisson', material.nu)):
         pa.add_property(prop)

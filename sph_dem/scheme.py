@@ -386,7 +386,8 @@ class SPHDEMScheme(Scheme):
         c = self.contact
         props = list(SPHERE_PROPS)
         if c.friction > 0.0:
-            props += [{'name': 'tng_id', 'type': 'int', 'stride': c.n_slots,
+            props += [{'name': 'dem_id', 'type': 'int'},
+                      {'name': 'tng_id', 'type': 'int', 'stride': c.n_slots,
                        'default': -1},
                       {'name': 'tng_seen', 'type': 'int',
                        'stride': c.n_slots},
@@ -404,6 +405,8 @@ class SPHDEMScheme(Scheme):
         pa.I_inv[:] = 1.0 / (shape * pa.m * pa.rad ** 2)
         for v in ('u', 'v', 'w', 'wx', 'wy', 'wz'):
             pa.get(v + 'p')[:] = pa.get(v)
+        if c.friction > 0.0:
+            pa.dem_id[:] = np.arange(pa.get_number_of_particles())
         # The neighbour search finds pairs closer than the support of the
         # larger sphere; make that support its diameter: any touching pair.
         pa.h[:] = 2.0 * pa.rad / self.get_kernel().radius_scale

@@ -40,8 +40,10 @@ TERMS = ['eos', 'continuity', 'pressure', 'visc', 'visc_ghost', 'av',
 
 
 def _array(name, data, props):
-    pa = get_particle_array(name=name, h=H, **{k: np.array(v, float)
-                                               for k, v in data.items()})
+    arrays = {k: np.array(v, float) for k, v in data.items()}
+    # Every property must be a full array: PySPH does not broadcast scalars.
+    pa = get_particle_array(name=name, h=np.full(len(data['x']), H),
+                            **arrays)
     for prop in props:
         if prop not in pa.properties:
             pa.add_property(prop)

@@ -12,7 +12,9 @@ FULL = dict(rho0=1000.0, c0=20.0, h0=0.01, nu=1e-6, alpha=0.1, delta=0.1,
 def equations(scheme):
     """[(stage, group, class name, dest, sources)] of the scheme."""
     rows = []
-    for stage, groups in enumerate(scheme.get_equations().groups):
+    eqs = scheme.get_equations()
+    stages = eqs.groups if hasattr(eqs, 'groups') else [eqs]
+    for stage, groups in enumerate(stages):
         for g, group in enumerate(groups):
             for eq in group.equations:
                 rows.append((stage, g, type(eq).__name__, eq.dest,

@@ -1,0 +1,283 @@
+"""DEM contact: equations against hand-computed values, lean schemes, and
+short physical runs (impacts, restitution, sliding into rolling)."""
+
+import numpy as np
+import pytest
+from pysph.base.kernels import CubicSpline
+from pysph.sph.equation import Group
+from pysph.tools.sph_evaluator import SPHEvaluator
+
+from sph_dem.contact import (DEMBodyForce, HertzMindlinPlaneContact,
+                             HertzMindlinSphereContact, HertzPlaneContact,
+                             HertzSphereContact)
+from sph_dem.geometry import sphere_array
+from sph_dem.materials import (Material, _restitution_of,
+                               hertz_damping_coefficient)
+from sph_dem.scheme import ContactModel, PlaneWall, SPHDEMScheme
+
+from conftest import load_example
+from test_scheme import names
+
+MAT = Material(E=1e8, nu=0.25, rho=2000.0)
+WALLMAT = Material(E=2e8, nu=0.3)
+R1, R2 = 0.01, 0.006
+DT = 1e-5
+ALPHA, BETA_T, MU = 0.4, 0.3, 0.5
+PLANE = PlaneWall((0.0, -0.0095, 0.0), (0.0, 1.0, 0.0))
+
+
+def _pair(name, n_slots=None):
+    """Sphere 0 at the origin, sphere 1 touching it from +x (+ a bit of y),
+    a third far away; velocities and spins in all directions."""
+    pa = sphere_array(name, [np.array([0.0, 0.0155, 1.0]),
+                             np.array([0.0, 0.003, 0.0]),
+                             np.array([0.0, 0.0, 0.0])],
+                      np.array([R1, R2, R1]), MAT, 3,
+                      u=np.array([0.3, -0.2, 0.0]),
+                      v=np.array([0.1, 0.4, 0.0]),
+                      w=np.array([-0.05, 0.2, 0.0]))
+    contact = ContactModel(restitution=0.5, friction=MU, n_slots=n_slots or 4)
+    SPHDEMScheme(dim=3, spheres=[name], contact=contact,
+                 kernel='CubicSpline')._setup_spheres(pa, clean=False)
+    pa.wxp[:], pa.wyp[:], pa.wzp[:] = [1.0, -2.0, 0.0], [3.0, 0.5, 0.0], \
+        [-4.0, 1.0, 0.0]
+    return pa
+
+
+@pytest.fixture(scope='module')
+def evaluated():
+    arrays = {n: _pair(n) for n in ('normal', 'mindlin', 'plane',
+                                    'plane_mindlin', 'gravity')}
+    arrays['crowded'] = _pair('crowded', n_slots=1)
+    # A third sphere touching sphere 0 of 'crowded' from -x.
+    arrays['crowded'].x[2] = -0.0195
+    arrays['crowded'].y[2] = 0.0
+    plane = dict(point=PLANE.point, normal=PLANE.normal, E_wall=WALLMAT.E,
+                 poisson_wall=WALLMAT.nu, alpha=ALPHA)
+    groups = [
+        Group([DEMBodyForce('normal', None),
+               HertzSphereContact('normal', ['normal'], alpha=ALPHA)]),
+        Group([DEMBodyForce('mindlin', None),
+               HertzMindlinSphereContact('mindlin', ['mindlin'], alpha=ALPHA,
+                                         beta_t=BETA_T, mu=MU, n_slots=4)]),
+        Group([DEMBodyForce('crowded', None),
+               HertzMindlinSphereContact('crowded', ['crowded'], alpha=ALPHA,
+                                         beta_t=BETA_T, mu=MU, n_slots=1)]),
+        Group([DEMBodyForce('plane', None),
+               HertzPlaneContact('plane', None, **plane)]),
+        Group([DEMBodyForce('plane_mindlin', None),
+               HertzMindlinPlaneContact('plane_mindlin', None, k=0,
+                                        n_planes=1, beta_t=BETA_T, mu=MU,
+                                        **plane)]),
+        Group([DEMBodyForce('gravity', None, gx=1.0, gy=-9.81, gz=0.5)]),
+    ]
+    for name in ('plane', 'plane_mindlin'):
+        pa = arrays[name]
+        pa.up[2], pa.vp[2], pa.wzp[2] = 0.2, -0.1, 5.0
+        pa.add_property('tw_x', stride=1)
+        pa.add_property('tw_y', stride=1)
+        pa.add_property('tw_z', stride=1)
+    ev = SPHEvaluator(list(arrays.values()), groups, dim=3,
+                      kernel=CubicSpline(dim=3))
+    ev.evaluate(t=0.0, dt=DT)
+    return arrays
+
+
+def _hertz(pa, i, j):
+    """Hand computation of the pair force on i from j: normal part, the
+    tangential spring after one step, and the torque."""
+    xi = np.array([pa.x[i], pa.y[i], pa.z[i]])
+    xj = np.array([pa.x[j], pa.y[j], pa.z[j]])
+    r = np.linalg.norm(xi - xj)
+    n = (xi - xj) / r
+    delta = pa.rad[i] + pa.rad[j] - r
+    ri, rj = pa.rad[i], pa.rad[j]
+    wi = np.array([pa.wxp[i], pa.wyp[i], pa.wzp[i]])
+    wj = np.array([pa.wxp[j], pa.wyp[j], pa.wzp[j]])
+    vi = np.array([pa.up[i], pa.vp[i], pa.wp[i]])
+    vj = np.array([pa.up[j], pa.vp[j], pa.wp[j]])
+    vc = vi - vj + np.cross(wi, -ri * n) - np.cross(wj, rj * n)
+    vn = vc @ n
+    e_star = MAT.E / (2 * (1 - MAT.nu ** 2))
+    g_star = MAT.G / (2 * (2 - MAT.nu))
+    r_star = ri * rj / (ri + rj)
+    m_star = pa.m[i] * pa.m[j] / (pa.m[i] + pa.m[j])
+    kn = 4 / 3 * e_star * np.sqrt(r_star)
+    fn = kn * delta ** 1.5 - ALPHA * np.sqrt(m_star * kn) * delta ** 0.25 * vn
+    vt = vc - vn * n
+    kt = 8 * g_star * np.sqrt(r_star * delta)
+    ft = -kt * vt * DT - BETA_T * np.sqrt(m_star * kt) * vt
+    if np.linalg.norm(ft) > MU * fn:
+        ft *= MU * fn / np.linalg.norm(ft)
+    return fn * n, ft, np.cross(-ri * n, ft), delta
+
+
+def _force(pa, i):
+    return np.array([pa.fx[i], pa.fy[i], pa.fz[i]])
+
+
+def _torque(pa, i):
+    return np.array([pa.tx[i], pa.ty[i], pa.tz[i]])
+
+
+def test_pair_overlaps(evaluated):
+    assert 0 < _hertz(evaluated['normal'], 0, 1)[3] < 0.05 * R2
+
+
+def test_hertz_normal_force_with_damping(evaluated):
+    pa = evaluated['normal']
+    fn, _, _, _ = _hertz(pa, 0, 1)
+    np.testing.assert_allclose(_force(pa, 0), fn, rtol=1e-10)
+    np.testing.assert_allclose(_force(pa, 1), -fn, rtol=1e-10)
+    assert np.all(_torque(pa, 0) == 0) and np.all(_force(pa, 2) == 0)
+
+
+def test_mindlin_first_step_spring_and_torque(evaluated):
+    pa = evaluated['mindlin']
+    fn, ft, torque, _ = _hertz(pa, 0, 1)
+    assert np.linalg.norm(ft) < MU * np.linalg.norm(fn)   # sticking
+    np.testing.assert_allclose(_force(pa, 0), fn + ft, rtol=1e-9)
+    np.testing.assert_allclose(_torque(pa, 0), torque, rtol=1e-9)
+    # Equal and opposite on the partner, its torque about its own centre.
+    fn1, ft1, torque1, _ = _hertz(pa, 1, 0)
+    np.testing.assert_allclose(ft1, -ft, rtol=1e-9)
+    np.testing.assert_allclose(_force(pa, 1), -(fn + ft), rtol=1e-9)
+    np.testing.assert_allclose(_torque(pa, 1), torque1, rtol=1e-9)
+    # History created on first touch, keyed by the partner's dem_id.
+    assert list(pa.tng_n) == [1, 1, 0]
+    assert list(pa.dem_id) == [0, 1, 2]
+    assert pa.tng_id[0] == 1 and pa.tng_id[4] == 0
+    assert not np.any(pa.contact_overflow)
+
+
+def test_history_overflow_is_flagged(evaluated):
+    pa = evaluated['crowded']
+    assert pa.contact_overflow[0] == 1
+    assert pa.contact_overflow[1] == 0
+
+
+def test_plane_contact(evaluated):
+    for name in ('plane', 'plane_mindlin'):
+        pa = evaluated[name]
+        i = 1      # sphere 1 (R2, y = 0.003) is 0.0125 above the plane...
+        gap = pa.y[i] - PLANE.point[1]
+        assert gap > pa.rad[i]     # ... so it does not touch
+        assert np.all(_force(pa, i) == 0)
+    pa = evaluated['plane']
+    i = 2
+    delta = pa.rad[i] - (pa.y[i] - PLANE.point[1])
+    e_star = 1 / ((1 - MAT.nu ** 2) / MAT.E + (1 - WALLMAT.nu ** 2) /
+                  WALLMAT.E)
+    kn = 4 / 3 * e_star * np.sqrt(pa.rad[i])
+    vn = pa.vp[i]
+    fn = kn * delta ** 1.5 - ALPHA * np.sqrt(pa.m[i] * kn) * delta ** 0.25 * vn
+    np.testing.assert_allclose(_force(pa, i), [0, fn, 0], rtol=1e-10)
+    pm = evaluated['plane_mindlin']
+    assert pm.fy[i] == pytest.approx(fn, rel=1e-10)
+    # Contact point of sphere 2 slides along +x (u + wz R > 0); friction
+    # opposes it and its torque (-R n) x F_t = R F_x z slows the spin.
+    assert pm.fx[i] * pm.up[i] < 0
+    assert pm.tz[i] == pytest.approx(pm.rad[i] * pm.fx[i], rel=1e-10)
+
+
+def test_weight(evaluated):
+    pa = evaluated['gravity']
+    np.testing.assert_allclose(pa.fy, -9.81 * pa.m)
+    np.testing.assert_allclose(pa.fx, pa.m)
+
+
+@pytest.mark.parametrize('e', [0.1, 0.3, 0.5, 0.7, 0.9, 0.98])
+def test_damping_coefficient_gives_the_restitution(e):
+    assert _restitution_of(hertz_damping_coefficient(e)) == \
+        pytest.approx(e, rel=1e-8)
+
+
+def test_dem_only_scene_is_lean():
+    plain = SPHDEMScheme(dim=3, spheres=['s'], contact=ContactModel())
+    assert names(plain) == {'DEMBodyForce', 'HertzSphereContact'}
+    assert isinstance(plain.get_equations(), list)     # one stage, no fluid
+    walls = SPHDEMScheme(dim=3, spheres=['s'], contact=ContactModel(
+        planes=(PLANE,), wall_material=WALLMAT))
+    assert names(walls) == {'DEMBodyForce', 'HertzSphereContact',
+                            'HertzPlaneContact'}
+    rough = SPHDEMScheme(dim=3, spheres=['s'], contact=ContactModel(
+        friction=0.3, wall_friction=0.2, planes=(PLANE, PLANE),
+        wall_material=WALLMAT))
+    assert names(rough) == {'DEMBodyForce', 'HertzMindlinSphereContact',
+                            'HertzMindlinPlaneContact'}
+
+
+def test_frictionless_spheres_carry_no_history_arrays():
+    pa = sphere_array('s', [np.zeros(2), np.zeros(2), np.zeros(2)], 0.01,
+                      MAT, 3)
+    SPHDEMScheme(dim=3, spheres=['s'], contact=ContactModel(
+        planes=(PLANE,), wall_material=WALLMAT))._setup_spheres(pa, True)
+    assert not [p for p in pa.properties if p.startswith(('tng', 'tw_'))]
+    rough = sphere_array('s', [np.zeros(2), np.zeros(2), np.zeros(2)], 0.01,
+                         MAT, 3)
+    SPHDEMScheme(dim=3, spheres=['s'], contact=ContactModel(
+        friction=0.3, n_slots=7))._setup_spheres(rough, True)
+    assert rough.stride['tng_x'] == 7 and 'tw_x' not in rough.properties
+
+
+@pytest.mark.parametrize('kw, word', [
+    (dict(restitution=0.0), 'restitution'),
+    (dict(friction=-0.1), 'friction'),
+    (dict(planes=(PLANE,)), 'wall_material'),
+    (dict(v_max=0.0), 'v_max')])
+def test_bad_contact_settings(kw, word):
+    with pytest.raises(ValueError, match=word):
+        ContactModel(**kw)
+
+
+def test_scene_with_spheres_needs_a_contact_model():
+    with pytest.raises(ValueError, match='contact'):
+        SPHDEMScheme(dim=3, spheres=['s'])
+
+
+@pytest.mark.slow
+def test_chung_ooi_normal_impact(run_example):
+    for dim, extra in ((3, []), (2, ['--dim', '2'])):
+        app = run_example('dem_normal_impact', 'NormalImpact', *extra)
+        from sph_dem.analysis import read_results
+        err = read_results(app.output_dir)['errors']
+        for name in ('overlap_max_rel', 'force_max_rel', 'contact_time_rel'):
+            assert err[name] < 0.01, (dim, name, err[name])
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize('e', [0.1, 0.3, 0.5, 0.7, 0.9])
+def test_measured_restitution(tmp_path, e):
+    from sph_dem.analysis import read_results
+    for speed in (0.05, 5.0):       # relative impact speeds 0.1 and 10 m/s
+        app = load_example('dem_normal_impact').NormalImpact()
+        out = str(tmp_path / ('v%g' % speed))
+        app.run(['-q', '-d', out, '--restitution', str(e), '--speed',
+                 str(speed)])
+        res = read_results(out)
+        assert res['errors']['restitution_rel'] < 0.02
+        assert res['restitution_measured'] == pytest.approx(e, rel=0.02)
+
+
+@pytest.mark.slow
+def test_kharaz_oblique_impact(run_example):
+    from sph_dem.analysis import read_results
+    app = run_example('dem_oblique_impact', 'ObliqueImpact')
+    res = read_results(app.output_dir)
+    assert res['errors']['omega_rms_rel_peak_lethe'] <= 0.05
+    assert res['errors']['omega_rms_rel_peak_experiment'] <= 0.15
+    e_n = res['curves']['normal_restitution_vs_angle']['e_n']
+    assert np.allclose(e_n, 0.98, rtol=0.01)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize('dim, ratio', [(3, 5 / 7), (2, 2 / 3)])
+def test_sliding_sphere_ends_rolling(run_example, dim, ratio):
+    from sph_dem.analysis import read_results
+    app = run_example('dem_sliding_sphere', 'SlidingSphere', '--dim',
+                      str(dim))
+    res = read_results(app.output_dir)
+    assert res['final_speed_over_v0'] == pytest.approx(ratio, rel=0.01)
+    assert res['errors']['rolling_mismatch_rel'] < 0.01
+    spin = res['curves']['spin_vs_time']['wz_dem']
+    assert spin[len(spin) // 10] < 0      # spins forwards from the start
