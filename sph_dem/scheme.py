@@ -32,7 +32,8 @@ from .fluid import (VISCOUS_ETA, BodyForce, ContinuityEquation,
                     LaminarViscosityGhost, LinearEOS,
                     MonaghanArtificialViscosity, PressureGradient)
 from .integrator import FluidStep, KickDriftKickIntegrator, SphereStep
-from .materials import (Material, effective_modulus, hertz_contact_time, hertz_damping_coefficient,
+from .materials import (Material, effective_modulus, hertz_contact_time,
+                        hertz_max_overlap, hertz_damping_coefficient,
                         tangential_damping_coefficient)
 from .timestep import describe_time_step, fluid_time_step_limits
 from .validation import (require_choice, require_non_negative,
@@ -87,6 +88,10 @@ class ContactModel:
     steps_per_contact : the DEM time step is the Hertz contact time of the
         stiffest, fastest pair divided by this.
     n_slots : tangential-history slots per sphere.
+    max_overlap : the largest Hertz overlap, as a fraction of the radius,
+        that an impact at ``v_max`` may reach; beyond it the small-strain
+        Hertz law no longer describes the contact and the scene is refused
+        before it runs (soft spheres at high speed).
     """
     restitution: float = 1.0
     friction: float = 0.0
@@ -97,6 +102,7 @@ class ContactModel:
     v_max: float = 1.0
     steps_per_contact: int = 50
     n_slots: int = 16
+    max_overlap: float = 0.1
 
     def __post_init__(self):
         for name in ('restitution', 'wall_restitution'):
@@ -253,6 +259,28 @@ class SPHDEMScheme(Scheme):
                 effective_modulus(stiff, c.wall_material), rad, m, c.v_max))
         return min(times) / c.steps_per_contact
 
+    def check_overlap_range(self, pa):
+        """Refuse spheres so soft, dense or fast that the elastic Hertz
+        overlap at ``v_max`` exceeds ``max_overlap`` of their radius."""
+        c = self.contact
+        soft = Material(pa.E.min(), pa.poisson[np.argmin(pa.E)])
+        rad = pa.rad.max()
+        # Mass of the densest material at the largest radius; the overlap
+        # ratio grows with density and does not depend on size.
+        m = np.max(pa.m * (rad / pa.rad) ** self.dim)
+        pairs = [(effective_modulus(soft, soft), 0.5 * rad, 0.5 * m)]
+        if c.planes:
+            pairs.append((effective_modulus(soft, c.wall_material), rad, m))
+        worst = max(hertz_max_overlap(E, r, mm, c.v_max)
+                    for E, r, mm in pairs) / rad
+        if worst > c.max_overlap:
+            raise ValueError(
+                'contact: at v_max = %g m/s spheres of E = %g Pa would overlap '
+                'by %.0f %% of their radius, beyond the small-overlap range '
+                'of the Hertz law (max_overlap = %g). Use stiffer spheres or '
+                'a smaller v_max.' % (c.v_max, soft.E, 100 * worst,
+                                      c.max_overlap))
+
     def get_kernel(self):
         return getattr(kernels, self.kernel)(dim=self.dim)
 
@@ -399,8 +427,10 @@ class SPHDEMScheme(Scheme):
             props += [{'name': n, 'stride': len(c.planes)}
                       for n in ('tw_x', 'tw_y', 'tw_z')]
         self._ensure_properties(pa, props, clean)
-        require_positive('rad', pa.rad.min() if pa.get_number_of_particles()
-                         else 1.0, 'Every sphere needs a radius.')
+        if not pa.get_number_of_particles():
+            return
+        require_positive('rad', pa.rad.min(), 'Every sphere needs a radius.')
+        self.check_overlap_range(pa)
         shape = 0.5 if self.dim == 2 else 0.4
         pa.I_inv[:] = 1.0 / (shape * pa.m * pa.rad ** 2)
         for v in ('u', 'v', 'w', 'wx', 'wy', 'wz'):
@@ -411,7 +441,7 @@ class SPHDEMScheme(Scheme):
         # larger sphere; make that support its diameter: any touching pair.
         pa.h[:] = 2.0 * pa.rad / self.get_kernel().radius_scale
         pa.set_output_arrays(list(SPHERE_OUTPUT))
-        if self.solver is not None and pa.get_number_of_particles():
+        if self.solver is not None:
             dt = self.time_step(spheres=pa)
             if dt < self.solver.dt or not self.fluids:
                 self.solver.dt = dt
