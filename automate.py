@@ -214,8 +214,211 @@ def plot_error_vs_time(path, times, errors, labels):
     plt.close(fig)
 
 
+def load_example(name):
+    import importlib.util
+    spec = importlib.util.spec_from_file_location(
+        name, os.path.join(os.path.dirname(os.path.abspath(__file__)),
+                           'examples', name + '.py'))
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+class ChungOoiImpact(PySPHProblem):
+    """Paper Fig. 9: force against overlap and time, 3D and 2D, and the
+    errors of delta_max, F_max and contact time against the time step."""
+    steps = (10, 20, 50, 100, 200)
+
+    def get_name(self):
+        return 'chung_ooi_impact'
+
+    def setup(self):
+        self.cases = [
+            Simulation(self.input_path('dim%d_n%d' % (d, n)),
+                       PY + 'dem_normal_impact.py', job_info=JOB, dim=d,
+                       steps_per_contact=n)
+            for d in (3, 2) for n in self.steps]
+
+    def run(self):
+        self.make_output_dir()
+        ref_dir = load_example('dem_normal_impact').refdata_dir(
+            'chung_ooi_2011')
+        refs = load_example('dem_normal_impact').REF_FILES
+        fig, axes = plt.subplots(1, 2, figsize=(9, 3.8))
+        for case in self.cases:
+            if case.params['steps_per_contact'] != 50:
+                continue
+            res, dim = results(case), case.params['dim']
+            if dim != 3:
+                continue
+            hz = res['curves']['hertz_closed_form']
+            for ax, name, x in zip(axes, ('force_vs_overlap', 'force_vs_time'),
+                                   ('overlap_um', 'time_us')):
+                ref = np.loadtxt(os.path.join(ref_dir, refs[name]),
+                                 delimiter=',')
+                ax.plot(hz[x], hz['force_kN'], 'k-', lw=1, label='Hertz')
+                ax.plot(ref[:, 0], ref[:, 1], 'g--', label='Chung & Ooi 2011')
+                c = res['curves'][name]
+                ax.plot(c[x], c['force_kN'], 'r.', ms=3, label='sph_dem 3D')
+                ax.set_xlabel({'overlap_um': r'overlap [$\mu$m]',
+                               'time_us': r'time [$\mu$s]'}[x])
+                ax.set_ylabel('normal force [kN]')
+                ax.legend(fontsize=7)
+        fig.tight_layout()
+        fig.savefig(self.output_path('chung_ooi_force.png'), dpi=200)
+        plt.close(fig)
+        rows, fig, ax = [], *plt.subplots(figsize=(5, 4))
+        for dim, mark in ((3, 'o'), (2, 's')):
+            cases = [c for c in self.cases if c.params['dim'] == dim]
+            times = [results(c)['run_time_s'] for c in cases]
+            for err, colour in (('overlap_max_rel', 'r'),
+                                ('force_max_rel', 'b'),
+                                ('contact_time_rel', 'g')):
+                vals = [max(results(c)['errors'][err], 1e-7) for c in cases]
+                ax.loglog(times, vals, colour + mark + '-', ms=4,
+                          label='%s, %dD' % (err, dim))
+            for c, t in zip(cases, times):
+                e = results(c)['errors']
+                rows.append([dim, c.params['steps_per_contact'],
+                             results(c)['n_steps'], '%.3f' % t] +
+                            ['%.4f' % (100 * e[k]) for k in (
+                                'overlap_max_rel', 'force_max_rel',
+                                'contact_time_rel')])
+        ax.set_xlabel('wall-clock run time [s]')
+        ax.set_ylabel('relative error')
+        ax.legend(fontsize=6)
+        fig.tight_layout()
+        fig.savefig(self.output_path('chung_ooi_error_vs_runtime.png'),
+                    dpi=200)
+        plt.close(fig)
+        write_table(self.output_path('table.md'),
+                    ['dim', 'steps/contact', 'steps', 'run time [s]',
+                     'delta_max [%]', 'F_max [%]', 'contact time [%]'], rows)
+
+
+class KharazObliqueImpact(PySPHProblem):
+    """Paper Fig. 11: rebound angular velocity against incidence angle."""
+
+    def get_name(self):
+        return 'kharaz_oblique_impact'
+
+    def setup(self):
+        self.cases = [Simulation(self.input_path('dim%d' % d),
+                                 PY + 'dem_oblique_impact.py', job_info=JOB,
+                                 dim=d) for d in (3, 2)]
+
+    def run(self):
+        self.make_output_dir()
+        ex = load_example('dem_oblique_impact')
+        d = ex.refdata_dir('kharaz_2001')
+        fig, ax = plt.subplots(figsize=(5, 4))
+        exp = np.loadtxt(os.path.join(d, ex.REF['experiment']), delimiter=',')
+        lethe = np.loadtxt(os.path.join(d, ex.REF['lethe']), delimiter=',')
+        ax.plot(exp[:, 0], exp[:, 1], 'ks', label='Kharaz et al. 2001')
+        ax.plot(lethe[:, 0], lethe[:, 1], 'g--', label='Lethe-DEM')
+        rows = []
+        for case, style in zip(self.cases, ('r.-', 'b.:')):
+            res = results(case)
+            c = res['curves']['omega_vs_angle']
+            ax.plot(c['angle_deg'], c['omega_rad_s'], style,
+                    label='sph_dem %dD' % case.params['dim'])
+            rows.append([case.params['dim']] + [
+                '%.2f' % (100 * res['errors'][k]) if k in res['errors']
+                else '-' for k in ('omega_rms_rel_peak_lethe',
+                                   'omega_rms_rel_peak_experiment')])
+        ax.set_xlabel('incidence angle [deg]')
+        ax.set_ylabel('rebound angular velocity [rad/s]')
+        ax.legend(fontsize=8)
+        fig.tight_layout()
+        fig.savefig(self.output_path('kharaz_omega.png'), dpi=200)
+        plt.close(fig)
+        write_table(self.output_path('table.md'),
+                    ['dim', 'RMS vs Lethe [% of peak]',
+                     'RMS vs experiment [% of peak]'], rows)
+
+
+class DEMStability(PySPHProblem):
+    """Stiff and extreme cases: binary impacts over E, speed and radius
+    ratio, and the poured beds in 2D and 3D."""
+    moduli = (1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 4e11)
+    speeds = (0.01, 0.1, 1.0, 10.0, 50.0)
+    targets = (('sphere', 1.0), ('sphere', 10.0), ('wall', 1.0))
+
+    def get_name(self):
+        return 'dem_stability'
+
+    def _matrix(self):
+        for E in self.moduli:
+            for v in self.speeds:
+                for target, ratio in self.targets:
+                    yield E, v, target, ratio
+
+    def setup(self):
+        ex = load_example('dem_stability')
+        self.refused = {}
+        self.cases = []
+        for E, v, target, ratio in self._matrix():
+            name = 'E%g_v%g_%s%g' % (E, v, target, ratio)
+            why = ex.refused_at_input(E, v, ratio, target)
+            if why:
+                self.refused[name] = why
+                continue
+            self.cases.append(Simulation(
+                self.input_path(name), PY + 'dem_stability.py', job_info=JOB,
+                E=E, speed=v, target=target, radius_ratio=ratio))
+        self.cases += [Simulation(self.input_path('bed_%dd' % d),
+                                  PY + 'dem_bed.py', job_info=JOB, dim=d)
+                       for d in (2, 3)]
+
+    def run(self):
+        self.make_output_dir()
+        rows, summary = [], []
+        for E, v, target, ratio in self._matrix():
+            name = 'E%g_v%g_%s%g' % (E, v, target, ratio)
+            label = [('%.0e' % E), v, target + ('' if target == 'wall'
+                                                else ' 1:%g' % ratio)]
+            if name in self.refused:
+                rows.append(label + ['refused at input'] + [''] * 5)
+                summary.append(dict(case=name, refused=self.refused[name]))
+                continue
+            res = results(Simulation(self.input_path(name), ''))
+            s = res['stability']
+            ok = s['finite'] and s['ke_gain'] <= 1e-9 and \
+                s['overlap_within_hertz'] and \
+                res['errors']['restitution_rel'] < 0.02
+            rows.append(label + ['stable' if ok else 'FAILED', res['n_steps'],
+                                 '%.2g' % s['ke_gain'],
+                                 '%.3f' % s['restitution'],
+                                 '%.3f' % (100 * s['overlap_max_over_R']),
+                                 '%.3f' % (100 * s['hertz_elastic_overlap_'
+                                                   'over_R'])])
+            summary.append(dict(case=name, ok=ok, **s))
+        write_table(self.output_path('impacts.md'),
+                    ['E [Pa]', 'speed [m/s]', 'target', 'outcome', 'steps',
+                     'KE gain', 'restitution (0.5)', 'max overlap [% R]',
+                     'elastic Hertz overlap [% R]'], rows)
+        beds = []
+        for d in (2, 3):
+            res = results(Simulation(self.input_path('bed_%dd' % d), ''))
+            s = res['stability']
+            beds.append([d, s['n_spheres'], res['n_steps'],
+                         '%.1f' % res['run_time_s'],
+                         '%.3f' % (100 * s['overlap_pair_max_over_R']),
+                         '%.3f' % (100 * s['overlap_wall_max_over_R']),
+                         '%.2g' % s['final_max_speed_over_sqrt_gR'],
+                         'yes' if s['at_rest'] else 'no'])
+            summary.append(dict(case='bed_%dd' % d, **s))
+        write_table(self.output_path('beds.md'),
+                    ['dim', 'spheres', 'steps', 'run time [s]',
+                     'max sphere overlap [% R]', 'max wall overlap [% R]',
+                     'final max speed / sqrt(gR)', 'at rest'], beds)
+        with open(self.output_path('results.json'), 'w') as f:
+            json.dump(summary, f, indent=1)
+
+
 PROBLEMS = [PoiseuilleProfile, PoiseuilleErrorVsRunTime, HydrostaticPressure,
-            HydrostaticErrorVsRunTime]
+            HydrostaticErrorVsRunTime, ChungOoiImpact, KharazObliqueImpact,
+            DEMStability]
 
 if __name__ == '__main__':
     automator = Automator(simulation_dir='outputs',

@@ -111,7 +111,7 @@ class Bed(SPHDEMApplication):
                                                                 - xyz)))
         speed2 = pa.u ** 2 + pa.v ** 2 + pa.w ** 2
         h = self.history
-        h['t'].append(solver.t)
+        h['t'].append(self.state_time(solver))
         h['kinetic_energy'].append(float(np.sum(0.5 * pa.m * speed2)))
         h['max_speed'].append(float(np.sqrt(speed2.max())))
         h['overlap_pair'].append(float(2 * R - gap.min()))

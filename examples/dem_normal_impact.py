@@ -71,9 +71,12 @@ class NormalImpact(SPHDEMApplication):
         require_choice('--dim', o.dim, (2, 3))
         require_positive('--speed', o.speed)
         require_positive('--steps-per-contact', o.steps_per_contact)
+        # 2D disks of unit depth are heavy: at 20 m/s they overlap by 15 % of
+        # R, beyond the default bound of the Hertz range; the closed form
+        # they are compared with is the same law, so allow it here.
         self.scheme.configure(dim=o.dim, contact=ContactModel(
             restitution=o.restitution, v_max=2 * o.speed,
-            steps_per_contact=o.steps_per_contact))
+            steps_per_contact=o.steps_per_contact, max_overlap=0.2))
 
     def create_scheme(self):
         return SPHDEMScheme(dim=3, spheres=['spheres'],
@@ -104,7 +107,7 @@ class NormalImpact(SPHDEMApplication):
     def post_step(self, solver):
         super().post_step(solver)
         pa = self.particles[0]
-        self.history['t'].append(solver.t)
+        self.history['t'].append(self.state_time(solver))
         self.history['overlap'].append(2 * R - (pa.x[1] - pa.x[0]))
         self.history['force'].append(pa.fx[1])
         self.history['relative_speed'].append(pa.u[1] - pa.u[0])

@@ -79,7 +79,7 @@ class SlidingSphere(SPHDEMApplication):
     def post_step(self, solver):
         super().post_step(solver)
         pa = self.particles[0]
-        self.history['t'].append(solver.t)
+        self.history['t'].append(self.state_time(solver))
         self.history['u'].append(pa.u[0])
         self.history['wz'].append(pa.wz[0])
 

@@ -152,6 +152,23 @@ class StabilityCase(SPHDEMApplication):
             'ke': h['ke'], 'overlap': h['overlap']}}, stability=summary)
 
 
+def refused_at_input(E, speed, radius_ratio=1.0, target='sphere', dim=3):
+    """The scheme's message if it refuses this case before running (Hertz
+    overlap beyond the model's range), else None."""
+    app = StabilityCase()
+    args = ['--E', str(E), '--speed', str(speed), '--radius-ratio',
+            str(radius_ratio), '--target', target, '--dim', str(dim)]
+    app.options = app.arg_parse.parse_args(args)
+    app.consume_user_options()
+    try:
+        app.scheme.check_overlap_range(sphere_array(
+            'spheres', [np.zeros(2)] * dim, np.array(app._pair()[0]),
+            app.material, dim))
+    except ValueError as exc:
+        return str(exc)
+    return None
+
+
 if __name__ == '__main__':
     app = StabilityCase()
     app.run()

@@ -40,6 +40,12 @@ class SPHDEMApplication(Application):
         if self.watchdog is not None:
             self.watchdog(solver)
 
+    @staticmethod
+    def state_time(solver):
+        """Time of the particle state seen in ``post_step``: PySPH calls it
+        after the step but before it advances ``solver.t``."""
+        return solver.t + solver.dt
+
     def run(self, argv=None):
         self.setup(argv)
         try:

@@ -65,6 +65,17 @@ def hertz_normal_force(delta=0.0, vn=0.0, kn=0.0, gamma=0.0):
     return fn
 
 
+def effective_modulus(Ei=0.0, pi=0.0, Ej=0.0, pj=0.0):
+    """E* of two materials (E, Poisson ratio); see sph_dem.materials."""
+    return 1.0 / ((1.0 - pi * pi) / Ei + (1.0 - pj * pj) / Ej)
+
+
+def effective_shear_modulus(Ei=0.0, pi=0.0, Ej=0.0, pj=0.0):
+    """G* of two materials, with G = E / (2 (1 + nu))."""
+    return 1.0 / ((2.0 - pi) * 2.0 * (1.0 + pi) / Ei +
+                  (2.0 - pj) * 2.0 * (1.0 + pj) / Ej)
+
+
 def rotate_onto_plane(hx=[0.0], hy=[0.0], hz=[0.0], k=0, nx=0.0, ny=0.0,
                       nz=0.0):
     """Rotate the tangential history (hx, hy, hz)[k] onto the plane normal to
@@ -139,7 +150,7 @@ class HertzSphereContact(Equation):
         super().__init__(dest, sources)
 
     def _get_helpers_(self):
-        return [hertz_normal_force]
+        return [hertz_normal_force, effective_modulus]
 
     def loop(self, d_idx, s_idx, d_rad, s_rad, d_m, s_m, d_E, s_E,
              d_poisson, s_poisson, d_up, d_vp, d_wp, s_up, s_vp, s_wp,
@@ -149,8 +160,8 @@ class HertzSphereContact(Equation):
             nx = XIJ[0] / RIJ
             ny = XIJ[1] / RIJ
             nz = XIJ[2] / RIJ
-            e_star = 1.0 / ((1.0 - d_poisson[d_idx] ** 2) / d_E[d_idx] +
-                            (1.0 - s_poisson[s_idx] ** 2) / s_E[s_idx])
+            e_star = effective_modulus(d_E[d_idx], d_poisson[d_idx],
+                                       s_E[s_idx], s_poisson[s_idx])
             r_star = d_rad[d_idx] * s_rad[s_idx] / (d_rad[d_idx] +
                                                      s_rad[s_idx])
             m_star = d_m[d_idx] * s_m[s_idx] / (d_m[d_idx] + s_m[s_idx])
@@ -190,7 +201,8 @@ class HertzMindlinSphereContact(Equation):
         super().__init__(dest, sources)
 
     def _get_helpers_(self):
-        return [hertz_normal_force, rotate_onto_plane,
+        return [hertz_normal_force, effective_modulus,
+                effective_shear_modulus, rotate_onto_plane,
                 mindlin_tangential_force]
 
     def initialize(self, d_idx, d_tng_seen, d_tng_n):
@@ -228,13 +240,10 @@ class HertzMindlinSphereContact(Equation):
             vty = vcy - vn * ny
             vtz = vcz - vn * nz
 
-            Ei = d_E[d_idx]
-            Ej = s_E[s_idx]
-            pi = d_poisson[d_idx]
-            pj = s_poisson[s_idx]
-            e_star = 1.0 / ((1.0 - pi * pi) / Ei + (1.0 - pj * pj) / Ej)
-            g_star = 1.0 / ((2.0 - pi) * 2.0 * (1.0 + pi) / Ei +
-                            (2.0 - pj) * 2.0 * (1.0 + pj) / Ej)
+            e_star = effective_modulus(d_E[d_idx], d_poisson[d_idx],
+                                       s_E[s_idx], s_poisson[s_idx])
+            g_star = effective_shear_modulus(d_E[d_idx], d_poisson[d_idx],
+                                             s_E[s_idx], s_poisson[s_idx])
             r_star = ri * rj / (ri + rj)
             m_star = d_m[d_idx] * s_m[s_idx] / (d_m[d_idx] + s_m[s_idx])
             kn = 4.0 / 3.0 * e_star * sqrt(r_star)
@@ -314,7 +323,7 @@ class HertzPlaneContact(Equation):
         super().__init__(dest, sources)
 
     def _get_helpers_(self):
-        return [hertz_normal_force]
+        return [hertz_normal_force, effective_modulus]
 
     def loop(self, d_idx, d_x, d_y, d_z, d_up, d_vp, d_wp, d_rad, d_m, d_E,
              d_poisson, d_fx, d_fy, d_fz):
@@ -322,9 +331,8 @@ class HertzPlaneContact(Equation):
                                   (d_y[d_idx] - self.py) * self.ny +
                                   (d_z[d_idx] - self.pz) * self.nz)
         if overlap > 0.0:
-            pi = d_poisson[d_idx]
-            e_star = 1.0 / ((1.0 - pi * pi) / d_E[d_idx] +
-                            (1.0 - self.poisson_wall ** 2) / self.E_wall)
+            e_star = effective_modulus(d_E[d_idx], d_poisson[d_idx],
+                                       self.E_wall, self.poisson_wall)
             kn = 4.0 / 3.0 * e_star * sqrt(d_rad[d_idx])
             vn = (d_up[d_idx] * self.nx + d_vp[d_idx] * self.ny +
                   d_wp[d_idx] * self.nz)
@@ -358,7 +366,8 @@ class HertzMindlinPlaneContact(Equation):
         super().__init__(dest, sources)
 
     def _get_helpers_(self):
-        return [hertz_normal_force, rotate_onto_plane,
+        return [hertz_normal_force, effective_modulus,
+                effective_shear_modulus, rotate_onto_plane,
                 mindlin_tangential_force]
 
     def loop(self, d_idx, d_x, d_y, d_z, d_up, d_vp, d_wp, d_wxp, d_wyp,
@@ -387,12 +396,10 @@ class HertzMindlinPlaneContact(Equation):
             vtx = vcx - vn * nx
             vty = vcy - vn * ny
             vtz = vcz - vn * nz
-            pi = d_poisson[d_idx]
-            pw = self.poisson_wall
-            e_star = 1.0 / ((1.0 - pi * pi) / d_E[d_idx] +
-                            (1.0 - pw * pw) / self.E_wall)
-            g_star = 1.0 / ((2.0 - pi) * 2.0 * (1.0 + pi) / d_E[d_idx] +
-                            (2.0 - pw) * 2.0 * (1.0 + pw) / self.E_wall)
+            e_star = effective_modulus(d_E[d_idx], d_poisson[d_idx],
+                                       self.E_wall, self.poisson_wall)
+            g_star = effective_shear_modulus(d_E[d_idx], d_poisson[d_idx],
+                                             self.E_wall, self.poisson_wall)
             m = d_m[d_idx]
             kn = 4.0 / 3.0 * e_star * sqrt(ri)
             fn = hertz_normal_force(overlap, vn, kn,

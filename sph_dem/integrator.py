@@ -143,3 +143,67 @@ class SphereStep(IntegratorStep):
         d_wx[d_idx] += dtb2i * d_tx[d_idx]
         d_wy[d_idx] += dtb2i * d_ty[d_idx]
         d_wz[d_idx] += dtb2i * d_tz[d_idx]
+
+
+class RigidBodyKDKIntegrator(KickDriftKickIntegrator):
+    """Kick-drift-kick with rigid bodies (:class:`sph_dem.rigid_body.
+    RigidBodies`) stepped alongside the particles: half kick of the bodies
+    with the last force and torque, drift (which places their members
+    before the neighbour update), force evaluation and sum of the members'
+    forces, second half kick. ``bodies`` is the scheme's list, filled when
+    the particles are made."""
+
+    def __init__(self, bodies=None, **steppers):
+        super().__init__(**steppers)
+        self.bodies = bodies if bodies is not None else []
+
+    def one_timestep(self, t, dt):
+        self.stage1()
+        self.integrator.kick_bodies(0.5 * dt)
+        self.do_post_stage(0.5 * dt, 1)
+
+        self.integrator.compute_continuity()
+
+        self.stage2()
+        self.integrator.drift_bodies(dt)
+        self.update_domain()
+        self.do_post_stage(dt, 2)
+
+        self.compute_accelerations(self.integrator.force_stage)
+        self.integrator.sum_body_forces()
+
+        self.stage3()
+        self.integrator.kick_bodies(0.5 * dt)
+        self.do_post_stage(dt, 3)
+
+    def kick_bodies(self, dt):
+        for bodies in self.bodies:
+            bodies.kick(dt)
+
+    def drift_bodies(self, dt):
+        for bodies in self.bodies:
+            bodies.drift(dt)
+
+    def sum_body_forces(self):
+        for bodies in self.bodies:
+            bodies.sum_forces()
+
+    def initial_acceleration(self, t, dt):
+        super().initial_acceleration(t, dt)
+        self.sum_body_forces()
+
+
+class MemberStep(IntegratorStep):
+    """Rigid-body members are placed by their bodies
+    (:class:`RigidBodyKDKIntegrator`), so their stages do nothing; the
+    stepper gives a scene made only of rigid bodies the stages that PySPH's
+    compiled integrator needs."""
+
+    def stage1(self, d_idx):
+        pass
+
+    def stage2(self, d_idx):
+        pass
+
+    def stage3(self, d_idx):
+        pass

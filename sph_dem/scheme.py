@@ -31,13 +31,15 @@ from .fluid import (VISCOUS_ETA, BodyForce, ContinuityEquation,
                     DensityDiffusion, LaminarViscosity,
                     LaminarViscosityGhost, LinearEOS,
                     MonaghanArtificialViscosity, PressureGradient)
-from .integrator import FluidStep, KickDriftKickIntegrator, SphereStep
+from .integrator import (FluidStep, KickDriftKickIntegrator, MemberStep,
+                         RigidBodyKDKIntegrator, SphereStep)
 from .materials import (Material, effective_modulus, hertz_contact_time,
                         hertz_max_overlap, hertz_damping_coefficient,
                         tangential_damping_coefficient)
 from .timestep import describe_time_step, fluid_time_step_limits
 from .validation import (require_choice, require_non_negative,
                          require_positive)
+from .rigid_body import RigidBodies
 from .walls import AdamiWallState
 
 KERNELS = ('QuinticSpline', 'WendlandQuintic', 'CubicSpline')
@@ -54,6 +56,11 @@ SPHERE_PROPS = ('x', 'y', 'z', 'u', 'v', 'w', 'm', 'h', 'rho', 'rad',
                 'I_inv', 'E', 'poisson', 'wx', 'wy', 'wz', 'fx', 'fy', 'fz',
                 'tx', 'ty', 'tz', 'up', 'vp', 'wp', 'wxp', 'wyp', 'wzp',
                 'gid', 'pid', 'tag')
+MEMBER_PROPS = ('x', 'y', 'z', 'u', 'v', 'w', 'm', 'h', 'rho', 'fx', 'fy',
+                'fz', 'tx', 'ty', 'tz', 'gid', 'pid', 'tag',
+                {'name': 'body_id', 'type': 'int'})
+MEMBER_OUTPUT = ('x', 'y', 'z', 'u', 'v', 'w', 'm', 'h', 'body_id', 'gid',
+                 'pid', 'tag')
 SPHERE_OUTPUT = ('x', 'y', 'z', 'u', 'v', 'w', 'wx', 'wy', 'wz', 'fx', 'fy',
                  'fz', 'm', 'rad', 'h', 'gid', 'pid', 'tag')
 
@@ -153,9 +160,13 @@ class SPHDEMScheme(Scheme):
         One of ``KERNELS``.
     contact : ContactModel
         DEM contact settings (needed with spheres).
+    rigid_bodies : list of str
+        Names of arrays of rigid-body member particles (``body_id`` per
+        particle); their bodies are made by :meth:`make_rigid_bodies`.
     """
 
-    def __init__(self, dim, fluids=(), walls=(), spheres=(), rho0=None,
+    def __init__(self, dim, fluids=(), walls=(), spheres=(), rigid_bodies=(),
+                 rho0=None,
                  c0=None, h0=None, nu=0.0, alpha=0.0, delta=0.1,
                  gravity=(0.0, 0.0, 0.0), u_max=None, kernel='QuinticSpline',
                  contact=None):
@@ -172,8 +183,11 @@ class SPHDEMScheme(Scheme):
         self.u_max = u_max
         self.kernel = kernel
         self.contact = contact
+        self.rigid_bodies = list(rigid_bodies)
+        self.bodies = []
         self.solver = None
-        super().__init__(self.fluids, self.walls + self.spheres, dim)
+        super().__init__(self.fluids, self.walls + self.spheres +
+                         self.rigid_bodies, dim)
 
     # ------------------------------------------------------------------
     # Parameters and options
@@ -198,7 +212,7 @@ class SPHDEMScheme(Scheme):
         if len(self.gravity) != 3:
             raise ValueError('gravity must have 3 components, got %r'
                              % (self.gravity,))
-        names = self.fluids + self.walls + self.spheres
+        names = self.fluids + self.walls + self.spheres + self.rigid_bodies
         if len(set(names)) != len(names):
             raise ValueError('an array is listed twice among fluids, walls '
                              'and spheres: %s' % names)
@@ -289,14 +303,20 @@ class SPHDEMScheme(Scheme):
         from pysph.solver.solver import Solver
         steppers = {name: FluidStep() for name in self.fluids}
         steppers.update({name: SphereStep() for name in self.spheres})
+        steppers.update({name: MemberStep() for name in self.rigid_bodies})
         steppers.update(extra_steppers or {})
-        cls = integrator_cls or KickDriftKickIntegrator
+        if self.rigid_bodies:
+            integrator = (integrator_cls or RigidBodyKDKIntegrator)(
+                bodies=self.bodies, **steppers)
+        else:
+            integrator = (integrator_cls or KickDriftKickIntegrator)(
+                **steppers)
         limits = self.time_step_limits()
         if limits:
             kw.setdefault('dt', min(limits.values()))
             print('sph_dem: ' + describe_time_step(limits))
         self.solver = Solver(
-            dim=self.dim, integrator=cls(**steppers),
+            dim=self.dim, integrator=integrator,
             kernel=kernel or self.get_kernel(), **kw
         )
 
@@ -338,6 +358,11 @@ class SPHDEMScheme(Scheme):
             groups.append(Group(equations=self._momentum_equations()))
         if self.spheres:
             groups.append(Group(equations=self._contact_equations()))
+        if self.rigid_bodies:
+            gx, gy, gz = self.gravity
+            groups.append(Group(equations=[
+                DEMBodyForce(dest=b, sources=None, gx=gx, gy=gy, gz=gz)
+                for b in self.rigid_bodies]))
         return groups
 
     def _momentum_equations(self):
@@ -409,6 +434,28 @@ class SPHDEMScheme(Scheme):
                 pa.set_output_arrays(list(WALL_OUTPUT))
             elif pa.name in self.spheres:
                 self._setup_spheres(pa, clean)
+            elif pa.name in self.rigid_bodies:
+                self._ensure_properties(pa, MEMBER_PROPS, clean)
+                pa.set_output_arrays(list(MEMBER_OUTPUT))
+
+    def make_rigid_bodies(self, members, name='bodies', inertia=None,
+                          omega=None, max_angle=0.02):
+        """The :class:`RigidBodies` of a member array (after
+        :meth:`setup_properties`), stepped by the integrator; add its
+        ``array`` to the particles for output. Lowers the time step so that
+        no body turns by more than ``max_angle`` radians a step."""
+        if members.name not in self.rigid_bodies:
+            raise ValueError('make_rigid_bodies: %r is not among the '
+                             'scheme\'s rigid_bodies %s'
+                             % (members.name, self.rigid_bodies))
+        bodies = RigidBodies(members, name=name, inertia=inertia,
+                             omega=omega)
+        self.bodies.append(bodies)
+        if self.solver is not None:
+            dt = bodies.time_step(max_angle)
+            if dt < self.solver.dt or not (self.fluids or self.spheres):
+                self.solver.dt = dt
+        return bodies
 
     def _setup_spheres(self, pa, clean):
         c = self.contact

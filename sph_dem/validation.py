@@ -98,4 +98,4 @@ class Watchdog:
 
     def __call__(self, solver):
         if solver.count % self.every == 0:
-            self.check(solver.particles, solver.t)
+            self.check(solver.particles, solver.t + solver.dt)

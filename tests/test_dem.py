@@ -281,3 +281,46 @@ def test_sliding_sphere_ends_rolling(run_example, dim, ratio):
     assert res['errors']['rolling_mismatch_rel'] < 0.01
     spin = res['curves']['spin_vs_time']['wz_dem']
     assert spin[len(spin) // 10] < 0      # spins forwards from the start
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize('args', [
+    ['--E', '4e11', '--speed', '50', '--radius-ratio', '10'],
+    ['--E', '4e11', '--speed', '50', '--target', 'wall'],
+    ['--E', '1e6', '--speed', '0.01'],
+    ['--E', '1e6', '--speed', '0.01', '--radius-ratio', '10', '--dim', '2'],
+    ['--E', '1e10', '--speed', '10', '--target', 'wall', '--dim', '2']])
+def test_stability_subset(run_example, args):
+    """Corners of the stability matrix: stiffest/fastest, softest/slowest,
+    radius ratio 10, walls, 2D and 3D."""
+    from sph_dem.analysis import read_results
+    app = run_example('dem_stability', 'StabilityCase', *args)
+    res = read_results(app.output_dir)
+    s = res['stability']
+    assert res['status'] == 'completed' and s['finite']
+    assert s['ke_gain'] <= 1e-9               # energy never grows (e < 1)
+    assert s['overlap_within_hertz']          # never beyond elastic Hertz
+    assert res['errors']['restitution_rel'] < 0.02
+
+
+def test_soft_fast_impact_is_refused_before_running():
+    stability = load_example('dem_stability')
+    why = stability.refused_at_input(1e6, 50.0)
+    assert 'v_max = 50' in why and 'E = 1e+06' in why
+    assert stability.refused_at_input(4e11, 50.0, 10.0) is None
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize('dim, tf', [(2, '0.3'), (3, '0.05')])
+def test_small_bed_stays_in_the_box_with_small_overlaps(run_example, dim,
+                                                         tf):
+    from sph_dem.analysis import read_results
+    app = run_example('dem_bed', 'Bed', '--dim', str(dim), '--n', '60',
+                      '--tf', tf, '--check-every', '20')
+    res = read_results(app.output_dir)
+    assert res['status'] == 'completed'
+    s = res['stability']
+    assert s['overlap_pair_max_over_R'] < 0.01
+    assert s['overlap_wall_max_over_R'] < 0.01
+    if dim == 2:
+        assert s['at_rest']

@@ -1,0 +1,87 @@
+"""Rigid bodies: inertia, force and torque sums, free rotation, gravity."""
+
+import numpy as np
+import pytest
+from pysph.base.utils import get_particle_array
+
+from sph_dem.analysis import read_results
+from sph_dem.rigid_body import RigidBodies, orthonormalise, rotation
+from sph_dem.scheme import MEMBER_PROPS, SPHDEMScheme
+
+from test_scheme import names
+
+
+def two_bodies():
+    """A 2-particle dumbbell (body 0) and a 3-particle triangle (body 1)."""
+    pa = get_particle_array(
+        name='members', x=np.array([0.0, 1.0, 5.0, 6.0, 5.0]),
+        y=np.array([0.0, 0.0, 0.0, 0.0, 2.0]), z=np.zeros(5),
+        m=np.array([1.0, 3.0, 1.0, 1.0, 2.0]), h=np.ones(5))
+    SPHDEMScheme(dim=3, rigid_bodies=['members'])._ensure_properties(
+        pa, MEMBER_PROPS, clean=False)
+    pa.body_id[:] = [0, 0, 1, 1, 1]
+    return pa
+
+
+def test_mass_centre_and_inertia_from_the_members():
+    b = RigidBodies(two_bodies())
+    np.testing.assert_allclose(b.M, [4.0, 4.0])
+    np.testing.assert_allclose(b.x[0], [0.75, 0, 0])
+    np.testing.assert_allclose(b.x[1], [5.25, 1.0, 0])
+    # Dumbbell: I_yy = I_zz = 1 * 0.75^2 + 3 * 0.25^2, I_xx = 0.
+    np.testing.assert_allclose(np.diag(b.I_body[0])[1:], [0.75, 0.75])
+    # Triangle: I_zz = sum m (x^2 + y^2) about its centre.
+    r = np.array([[-0.25, -1], [0.75, -1], [-0.25, 1]])
+    izz = np.sum(np.array([1, 1, 2]) * np.sum(r ** 2, axis=1))
+    assert b.I_body[1][2, 2] == pytest.approx(izz)
+    assert b.I_body[1][0, 1] == pytest.approx(-np.sum(
+        np.array([1, 1, 2]) * r[:, 0] * r[:, 1]))
+
+
+def test_force_and_torque_sums():
+    pa = two_bodies()
+    b = RigidBodies(pa)
+    pa.fx[:] = [0, 0, 1, 0, 0]
+    pa.fy[:] = [1, 2, 0, 0, 3]
+    b.sum_forces()
+    np.testing.assert_allclose(b.F, [[0, 3, 0], [1, 3, 0]])
+    # Body 0: torque_z = sum (x - 0.75) fy = -0.75 + 0.25 * 2
+    # Body 1: r x f for (1, 0) at (-0.25, -1) and (0, 3) at (-0.25, 1)
+    np.testing.assert_allclose(b.T[:, 2], [-0.25, 1.0 - 0.75])
+
+
+def test_rotation_is_orthonormal_and_exact():
+    w = np.array([[0.0, 0.0, 2.0], [1.0, -2.0, 0.5]])
+    R = rotation(w, 0.3)
+    np.testing.assert_allclose(R @ np.transpose(R, (0, 2, 1)),
+                               np.tile(np.eye(3), (2, 1, 1)), atol=1e-15)
+    np.testing.assert_allclose(R[0][:2, :2], [[np.cos(0.6), -np.sin(0.6)],
+                                              [np.sin(0.6), np.cos(0.6)]])
+    skewed = R + 1e-6 * np.random.default_rng(0).normal(size=R.shape)
+    Q = orthonormalise(skewed)
+    np.testing.assert_allclose(Q @ np.transpose(Q, (0, 2, 1)),
+                               np.tile(np.eye(3), (2, 1, 1)), atol=1e-14)
+
+
+def test_rigid_body_only_scene_is_lean():
+    s = SPHDEMScheme(dim=3, rigid_bodies=['brick'])
+    assert names(s) == {'DEMBodyForce'}
+    s.configure_solver(tf=1.0)
+    assert type(s.solver.integrator).__name__ == 'RigidBodyKDKIntegrator'
+
+
+@pytest.mark.slow
+def test_free_brick_conserves_momentum_and_energy_over_100_turns(
+        run_example):
+    app = run_example('rigid_body_free_rotation', 'FreeRotation')
+    err = read_results(app.output_dir)['errors']
+    assert err['angular_momentum_rel'] < 1e-12
+    assert err['kinetic_energy_rel'] < 0.01
+    assert err['orthonormality'] < 1e-10
+
+
+@pytest.mark.slow
+def test_thrown_brick_follows_the_parabola(run_example):
+    app = run_example('rigid_body_free_rotation', 'FreeRotation',
+                      '--gravity', '--rotations', '2')
+    assert read_results(app.output_dir)['errors']['trajectory_rel'] < 1e-10
