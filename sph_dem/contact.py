@@ -416,3 +416,115 @@ class HertzMindlinPlaneContact(Equation):
             d_tx[d_idx] += -ri * (ny * ft[2] - nz * ft[1])
             d_ty[d_idx] += -ri * (nz * ft[0] - nx * ft[2])
             d_tz[d_idx] += -ri * (nx * ft[1] - ny * ft[0])
+
+
+def surface_weight(t2=0.0, area=0.0, dim=3):
+    r"""Weight of one surface particle in the contact of a sphere with a
+    particle-made surface: its patch ``area`` (length in 2D) times the cubic
+    spline in the ``dim - 1`` tangential dimensions, of the squared
+    tangential offset ``t2``, with the spacing ``h = area^(1/(dim-1))`` as
+    smoothing length, so that the weights of a flat lattice sum to one."""
+    h = area
+    if dim == 3:
+        h = sqrt(area)
+    q = sqrt(t2) / h
+    w = 0.0
+    if q < 1.0:
+        w = 1.0 - 1.5 * q * q + 0.75 * q * q * q
+    elif q < 2.0:
+        w = 0.25 * (2.0 - q) * (2.0 - q) * (2.0 - q)
+    if dim == 3:
+        return w * 10.0 / (7.0 * 3.141592653589793)
+    return w * 2.0 / 3.0
+
+
+class HertzSurfaceContact(Equation):
+    r"""Frictionless Hertz contact of spheres with the surface of a rigid
+    body made of particles (a tank, a stirrer, any shape).
+
+    Each surface particle *j* (patch ``area`` > 0, the spacing in 2D;
+    outward unit normal ``nx, ny, nz``) stands for a plane patch: the sphere's
+    overlap with it is :math:`\delta_j = R_i - (\mathbf{x}_i - \mathbf{x}_j)
+    \cdot\mathbf{n}_j`, and its share of the Hertz force (with
+    :math:`R^* = R_i`, :math:`m^* = m_i`) is weighted by
+    :func:`surface_weight` of the tangential offset. On a flat or gently
+    curved surface the weights sum to one, so the force is that of the
+    smooth surface and does not ripple as the sphere slides from particle
+    to particle (contacting each particle as a small sphere would).
+    The reaction on the body is :class:`HertzSurfaceReaction`.
+    """
+
+    def __init__(self, dest, sources, alpha, dim):
+        self.alpha = alpha
+        self.dim = dim
+        super().__init__(dest, sources)
+
+    def _get_helpers_(self):
+        return [hertz_normal_force, effective_modulus, surface_weight]
+
+    def loop(self, d_idx, s_idx, d_rad, d_m, d_E, d_poisson, s_E, s_poisson,
+             d_up, d_vp, d_wp, s_u, s_v, s_w, s_nx, s_ny, s_nz, s_area,
+             d_fx, d_fy, d_fz, XIJ):
+        if s_area[s_idx] > 0.0:
+            nx = s_nx[s_idx]
+            ny = s_ny[s_idx]
+            nz = s_nz[s_idx]
+            xn = XIJ[0] * nx + XIJ[1] * ny + XIJ[2] * nz
+            overlap = d_rad[d_idx] - xn
+            if overlap > 0.0 and xn > 0.0:
+                t2 = (XIJ[0] * XIJ[0] + XIJ[1] * XIJ[1] + XIJ[2] * XIJ[2] -
+                      xn * xn)
+                w = surface_weight(t2, s_area[s_idx], self.dim)
+                if w > 0.0:
+                    e_star = effective_modulus(d_E[d_idx], d_poisson[d_idx],
+                                               s_E[s_idx], s_poisson[s_idx])
+                    kn = 4.0 / 3.0 * e_star * sqrt(d_rad[d_idx])
+                    vn = ((d_up[d_idx] - s_u[s_idx]) * nx +
+                          (d_vp[d_idx] - s_v[s_idx]) * ny +
+                          (d_wp[d_idx] - s_w[s_idx]) * nz)
+                    fn = w * hertz_normal_force(
+                        overlap, vn, kn, self.alpha * sqrt(d_m[d_idx] * kn))
+                    d_fx[d_idx] += fn * nx
+                    d_fy[d_idx] += fn * ny
+                    d_fz[d_idx] += fn * nz
+
+
+class HertzSurfaceReaction(Equation):
+    r"""The reaction of :class:`HertzSurfaceContact` on the surface
+    particles of the body (destination), equal and opposite particle by
+    particle; the body sums it into its force and torque."""
+
+    def __init__(self, dest, sources, alpha, dim):
+        self.alpha = alpha
+        self.dim = dim
+        super().__init__(dest, sources)
+
+    def _get_helpers_(self):
+        return [hertz_normal_force, effective_modulus, surface_weight]
+
+    def loop(self, d_idx, s_idx, s_rad, s_m, s_E, s_poisson, d_E, d_poisson,
+             s_up, s_vp, s_wp, d_u, d_v, d_w, d_nx, d_ny, d_nz, d_area,
+             d_fx, d_fy, d_fz, XIJ):
+        if d_area[d_idx] > 0.0:
+            nx = d_nx[d_idx]
+            ny = d_ny[d_idx]
+            nz = d_nz[d_idx]
+            # XIJ = x_surface - x_sphere here.
+            xn = -(XIJ[0] * nx + XIJ[1] * ny + XIJ[2] * nz)
+            overlap = s_rad[s_idx] - xn
+            if overlap > 0.0 and xn > 0.0:
+                t2 = (XIJ[0] * XIJ[0] + XIJ[1] * XIJ[1] + XIJ[2] * XIJ[2] -
+                      xn * xn)
+                w = surface_weight(t2, d_area[d_idx], self.dim)
+                if w > 0.0:
+                    e_star = effective_modulus(s_E[s_idx], s_poisson[s_idx],
+                                               d_E[d_idx], d_poisson[d_idx])
+                    kn = 4.0 / 3.0 * e_star * sqrt(s_rad[s_idx])
+                    vn = ((s_up[s_idx] - d_u[d_idx]) * nx +
+                          (s_vp[s_idx] - d_v[d_idx]) * ny +
+                          (s_wp[s_idx] - d_w[d_idx]) * nz)
+                    fn = w * hertz_normal_force(
+                        overlap, vn, kn, self.alpha * sqrt(s_m[s_idx] * kn))
+                    d_fx[d_idx] -= fn * nx
+                    d_fy[d_idx] -= fn * ny
+                    d_fz[d_idx] -= fn * nz

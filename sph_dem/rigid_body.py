@@ -99,6 +99,8 @@ class RigidBodies:
         self.x = self._sum(m[:, None] * xm) / self.M[:, None]
         self.v = self._sum(m[:, None] * vm) / self.M[:, None]
         self.r_body = xm - self.x[self.bid]     # initial frame = body frame
+        self.n_body = (np.c_[members.nx, members.ny, members.nz]
+                       if 'nx' in members.properties else None)
         self.R = np.tile(np.eye(3), (n, 1, 1))
         if inertia is None:
             r = self.r_body
@@ -146,6 +148,9 @@ class RigidBodies:
         pa = self.members
         pa.x[:], pa.y[:], pa.z[:] = x.T
         pa.u[:], pa.v[:], pa.w[:] = v.T
+        if self.n_body is not None:
+            n = np.einsum('nij,nj->ni', self.R[self.bid], self.n_body)
+            pa.nx[:], pa.ny[:], pa.nz[:] = n.T
 
     def sum_forces(self):
         """Force and torque on each body from its members' fx, fy, fz."""

@@ -26,7 +26,8 @@ from pysph.sph.scheme import Scheme
 
 from .contact import (DEMBodyForce, HertzMindlinPlaneContact,
                       HertzMindlinSphereContact, HertzPlaneContact,
-                      HertzSphereContact)
+                      HertzSphereContact, HertzSurfaceContact,
+                      HertzSurfaceReaction)
 from .fluid import (VISCOUS_ETA, BodyForce, ContinuityEquation,
                     DensityDiffusion, LaminarViscosity,
                     LaminarViscosityGhost, LinearEOS,
@@ -59,6 +60,9 @@ SPHERE_PROPS = ('x', 'y', 'z', 'u', 'v', 'w', 'm', 'h', 'rho', 'rad',
 MEMBER_PROPS = ('x', 'y', 'z', 'u', 'v', 'w', 'm', 'h', 'rho', 'fx', 'fy',
                 'fz', 'tx', 'ty', 'tz', 'gid', 'pid', 'tag',
                 {'name': 'body_id', 'type': 'int'})
+# Members that spheres can touch: outward normal, patch area (0 inside the
+# body), material.
+SURFACE_PROPS = ('nx', 'ny', 'nz', 'area', 'E', 'poisson')
 MEMBER_OUTPUT = ('x', 'y', 'z', 'u', 'v', 'w', 'm', 'h', 'body_id', 'gid',
                  'pid', 'tag')
 SPHERE_OUTPUT = ('x', 'y', 'z', 'u', 'v', 'w', 'wx', 'wy', 'wz', 'fx', 'fy',
@@ -360,9 +364,16 @@ class SPHDEMScheme(Scheme):
             groups.append(Group(equations=self._contact_equations()))
         if self.rigid_bodies:
             gx, gy, gz = self.gravity
-            groups.append(Group(equations=[
-                DEMBodyForce(dest=b, sources=None, gx=gx, gy=gy, gz=gz)
-                for b in self.rigid_bodies]))
+            eqs = []
+            for b in self.rigid_bodies:
+                eqs.append(DEMBodyForce(dest=b, sources=None, gx=gx, gy=gy,
+                                        gz=gz))
+                if self.spheres:
+                    eqs.append(HertzSurfaceReaction(
+                        dest=b, sources=self.spheres, dim=self.dim,
+                        alpha=hertz_damping_coefficient(
+                            self.contact.wall_restitution)))
+            groups.append(Group(equations=eqs))
         return groups
 
     def _momentum_equations(self):
@@ -402,6 +413,10 @@ class SPHDEMScheme(Scheme):
                 eqs.append(HertzSphereContact(dest=s, sources=self.spheres,
                                               alpha=alpha))
             alpha_w = hertz_damping_coefficient(c.wall_restitution)
+            if self.rigid_bodies:
+                eqs.append(HertzSurfaceContact(
+                    dest=s, sources=self.rigid_bodies, alpha=alpha_w,
+                    dim=self.dim))
             wall = dict(E_wall=c.wall_material.E if c.planes else 0.0,
                         poisson_wall=c.wall_material.nu if c.planes else 0.0)
             for k, plane in enumerate(c.planes):
@@ -435,7 +450,8 @@ class SPHDEMScheme(Scheme):
             elif pa.name in self.spheres:
                 self._setup_spheres(pa, clean)
             elif pa.name in self.rigid_bodies:
-                self._ensure_properties(pa, MEMBER_PROPS, clean)
+                props = MEMBER_PROPS + (SURFACE_PROPS if self.spheres else ())
+                self._ensure_properties(pa, props, clean)
                 pa.set_output_arrays(list(MEMBER_OUTPUT))
 
     def make_rigid_bodies(self, members, name='bodies', inertia=None,
