@@ -1,5 +1,10 @@
 """A sphere (disk in 2D) launched sliding on a plane floor starts rolling.
 
+Two balls are launched in opposite directions, so that both signs of the
+friction torque are exercised (and because PySPH's neighbour search bins a
+unit box around a lone particle, which is slow and was seen to corrupt memory
+in 2D).
+
 Friction decelerates the centre and spins the sphere up forwards until it
 rolls without slip. Rigid-body theory: v = v0 - mu g t and
 omega = -(mu m g R / I) t until rolling, then v = 5/7 v0 for a solid sphere
@@ -20,8 +25,8 @@ from sph_dem.scheme import ContactModel, PlaneWall, SPHDEMScheme
 from sph_dem.validation import Watchdog, require_choice, require_positive
 
 R, G = 0.01, 9.81
-BALL = Material(E=1e7, nu=0.3, rho=2500.0)
-FLOOR = Material(E=1e7, nu=0.3)
+BALL = Material(E=1e9, nu=0.3, rho=2500.0)
+FLOOR = Material(E=1e9, nu=0.3)
 
 
 def rolling_theory(t, v0, mu, dim):
@@ -67,12 +72,13 @@ class SlidingSphere(SPHDEMApplication):
         m = BALL.rho * (4 / 3 * np.pi * R ** 3 if o.dim == 3 else np.pi * R ** 2)
         e_star = 1 / (2 * (1 - BALL.nu ** 2) / BALL.E)
         resting = (m * G / (4 / 3 * e_star * np.sqrt(R))) ** (2 / 3)
-        centre = [np.zeros(1), np.array([R - resting])]
-        centre += [np.zeros(1)] * (o.dim - 2)
+        centre = [np.array([0.0, -0.5]), np.full(2, R - resting)]
+        centre += [np.zeros(2)] * (o.dim - 2)
         pa = sphere_array('ball', centre, R, BALL, o.dim,
-                          u=np.array([o.v0]))
+                          u=np.array([o.v0, -o.v0]))
         self.scheme.setup_properties([pa])
-        self.history = {'t': [], 'u': [], 'wz': []}
+        self.history = {'t': [], 'u': [], 'wz': [], 'u_mirror': [],
+                        'wz_mirror': []}
         self.watchdog = Watchdog({'ball': ([-1.0] * o.dim, [1.0] * o.dim)})
         return [pa]
 
@@ -82,6 +88,8 @@ class SlidingSphere(SPHDEMApplication):
         self.history['t'].append(self.state_time(solver))
         self.history['u'].append(pa.u[0])
         self.history['wz'].append(pa.wz[0])
+        self.history['u_mirror'].append(pa.u[1])
+        self.history['wz_mirror'].append(pa.wz[1])
 
     def post_process(self, info_fname):
         path = os.path.join(self.output_dir, 'history.npz')
@@ -96,7 +104,10 @@ class SlidingSphere(SPHDEMApplication):
             'rolling_mismatch_rel': abs(h['u'][-1] + h['wz'][-1] * R) / o.v0,
             'speed_linf_rel': float(np.max(np.abs(h['u'] - v_th)) / o.v0),
             'spin_linf_rel': float(np.max(np.abs(h['wz'] - w_th)) * R /
-                                   o.v0)}
+                                   o.v0),
+            'mirror_asymmetry_rel': float(max(
+                np.max(np.abs(h['u'] + h['u_mirror'])),
+                np.max(np.abs(h['wz'] + h['wz_mirror'])) * R) / o.v0)}
         curves = {'speed_vs_time': {'t': h['t'], 'u_dem': h['u'],
                                     'u_theory': v_th},
                   'spin_vs_time': {'t': h['t'], 'wz_dem': h['wz'],

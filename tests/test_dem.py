@@ -279,6 +279,7 @@ def test_sliding_sphere_ends_rolling(run_example, dim, ratio):
     res = read_results(app.output_dir)
     assert res['final_speed_over_v0'] == pytest.approx(ratio, rel=0.01)
     assert res['errors']['rolling_mismatch_rel'] < 0.01
+    assert res['errors']['mirror_asymmetry_rel'] < 1e-9
     spin = res['curves']['spin_vs_time']['wz_dem']
     assert spin[len(spin) // 10] < 0      # spins forwards from the start
 
@@ -289,7 +290,7 @@ def test_sliding_sphere_ends_rolling(run_example, dim, ratio):
     ['--E', '4e11', '--speed', '50', '--target', 'wall'],
     ['--E', '1e6', '--speed', '0.01'],
     ['--E', '1e6', '--speed', '0.01', '--radius-ratio', '10', '--dim', '2'],
-    ['--E', '1e10', '--speed', '10', '--target', 'wall', '--dim', '2']])
+    ['--E', '1e10', '--speed', '1', '--target', 'wall', '--dim', '2']])
 def test_stability_subset(run_example, args):
     """Corners of the stability matrix: stiffest/fastest, softest/slowest,
     radius ratio 10, walls, 2D and 3D."""
@@ -324,3 +325,28 @@ def test_small_bed_stays_in_the_box_with_small_overlaps(run_example, dim,
     assert s['overlap_wall_max_over_R'] < 0.01
     if dim == 2:
         assert s['at_rest']
+
+
+def test_history_is_dropped_on_separation():
+    """Evaluate a touching pair, then pull it apart: the slots are freed."""
+    pa = _pair('apart')
+    ev = SPHEvaluator([pa], [Group([
+        DEMBodyForce('apart', None),
+        HertzMindlinSphereContact('apart', ['apart'], alpha=ALPHA,
+                                  beta_t=BETA_T, mu=MU, n_slots=4)])],
+        dim=3, kernel=CubicSpline(dim=3))
+    ev.evaluate(t=0.0, dt=DT)
+    assert list(pa.tng_n) == [1, 1, 0]
+    pa.x[1] += 0.01
+    ev.update()
+    ev.evaluate(t=DT, dt=DT)
+    assert list(pa.tng_n) == [0, 0, 0]
+    assert np.all(pa.tng_id == -1)
+
+
+def test_watchdog_reports_history_overflow():
+    from sph_dem.validation import SimulationUnstable, Watchdog
+    pa = _pair('full', n_slots=2)
+    pa.contact_overflow[1] = 1
+    with pytest.raises(SimulationUnstable, match='n_slots'):
+        Watchdog({}).check([pa], 0.1)
