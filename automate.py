@@ -267,16 +267,23 @@ class ChungOoiImpact(PySPHProblem):
         fig.tight_layout()
         fig.savefig(self.output_path('chung_ooi_force.png'), dpi=200)
         plt.close(fig)
-        rows, fig, ax = [], *plt.subplots(figsize=(5, 4))
+        rows = []
+        fig, (ax_n, ax_t) = plt.subplots(1, 2, figsize=(9, 3.8))
         for dim, mark in ((3, 'o'), (2, 's')):
             cases = [c for c in self.cases if c.params['dim'] == dim]
+            steps = [c.params['steps_per_contact'] for c in cases]
             times = [results(c)['run_time_s'] for c in cases]
+            order = np.argsort(times)
             for err, colour in (('overlap_max_rel', 'r'),
                                 ('force_max_rel', 'b'),
                                 ('contact_time_rel', 'g')):
-                vals = [max(results(c)['errors'][err], 1e-7) for c in cases]
-                ax.loglog(times, vals, colour + mark + '-', ms=4,
-                          label='%s, %dD' % (err, dim))
+                vals = np.array([max(results(c)['errors'][err], 1e-7)
+                                 for c in cases])
+                label = '%s, %dD' % (err, dim)
+                ax_n.loglog(steps, vals, colour + mark + '-', ms=4,
+                            label=label)
+                ax_t.loglog(np.array(times)[order], vals[order],
+                            colour + mark, ms=4, label=label)
             for c, t in zip(cases, times):
                 e = results(c)['errors']
                 rows.append([dim, c.params['steps_per_contact'],
@@ -284,9 +291,13 @@ class ChungOoiImpact(PySPHProblem):
                             ['%.4f' % (100 * e[k]) for k in (
                                 'overlap_max_rel', 'force_max_rel',
                                 'contact_time_rel')])
-        ax.set_xlabel('wall-clock run time [s]')
-        ax.set_ylabel('relative error')
-        ax.legend(fontsize=6)
+        ax_n.set_xlabel('time steps per Hertz contact time')
+        ax_t.set_xlabel('wall-clock run time [s] (two spheres: mostly '
+                        'fixed cost)')
+        for ax in (ax_n, ax_t):
+            ax.set_ylabel('relative error')
+            ax.grid(True, which='both', lw=0.3)
+        ax_n.legend(fontsize=6)
         fig.tight_layout()
         fig.savefig(self.output_path('chung_ooi_error_vs_runtime.png'),
                     dpi=200)
