@@ -438,6 +438,21 @@ def surface_weight(t2=0.0, area=0.0, dim=3):
     return w * 2.0 / 3.0
 
 
+def patch_contact_force(xn=0.0, r2=0.0, area=0.0, rad=0.0, m=0.0,
+                        e_star=0.0, vn=0.0, alpha=0.0, dim=3):
+    """Weighted Hertz force of one surface patch on a sphere whose centre is
+    ``xn`` above the patch plane and ``sqrt(r2)`` from the patch particle;
+    ``vn`` is the normal relative velocity (negative when approaching)."""
+    overlap = rad - xn
+    if overlap <= 0.0 or xn <= 0.0:
+        return 0.0
+    w = surface_weight(r2 - xn * xn, area, dim)
+    if w <= 0.0:
+        return 0.0
+    kn = 4.0 / 3.0 * e_star * sqrt(rad)
+    return w * hertz_normal_force(overlap, vn, kn, alpha * sqrt(m * kn))
+
+
 class HertzSurfaceContact(Equation):
     r"""Frictionless Hertz contact of spheres with the surface of a rigid
     body made of particles (a tank, a stirrer, any shape).
@@ -460,33 +475,28 @@ class HertzSurfaceContact(Equation):
         super().__init__(dest, sources)
 
     def _get_helpers_(self):
-        return [hertz_normal_force, effective_modulus, surface_weight]
+        return [hertz_normal_force, effective_modulus, surface_weight,
+                patch_contact_force]
 
     def loop(self, d_idx, s_idx, d_rad, d_m, d_E, d_poisson, s_E, s_poisson,
              d_up, d_vp, d_wp, s_u, s_v, s_w, s_nx, s_ny, s_nz, s_area,
-             d_fx, d_fy, d_fz, XIJ):
+             d_fx, d_fy, d_fz, XIJ, R2IJ):
         if s_area[s_idx] > 0.0:
             nx = s_nx[s_idx]
             ny = s_ny[s_idx]
             nz = s_nz[s_idx]
-            xn = XIJ[0] * nx + XIJ[1] * ny + XIJ[2] * nz
-            overlap = d_rad[d_idx] - xn
-            if overlap > 0.0 and xn > 0.0:
-                t2 = (XIJ[0] * XIJ[0] + XIJ[1] * XIJ[1] + XIJ[2] * XIJ[2] -
-                      xn * xn)
-                w = surface_weight(t2, s_area[s_idx], self.dim)
-                if w > 0.0:
-                    e_star = effective_modulus(d_E[d_idx], d_poisson[d_idx],
-                                               s_E[s_idx], s_poisson[s_idx])
-                    kn = 4.0 / 3.0 * e_star * sqrt(d_rad[d_idx])
-                    vn = ((d_up[d_idx] - s_u[s_idx]) * nx +
-                          (d_vp[d_idx] - s_v[s_idx]) * ny +
-                          (d_wp[d_idx] - s_w[s_idx]) * nz)
-                    fn = w * hertz_normal_force(
-                        overlap, vn, kn, self.alpha * sqrt(d_m[d_idx] * kn))
-                    d_fx[d_idx] += fn * nx
-                    d_fy[d_idx] += fn * ny
-                    d_fz[d_idx] += fn * nz
+            vn = ((d_up[d_idx] - s_u[s_idx]) * nx +
+                  (d_vp[d_idx] - s_v[s_idx]) * ny +
+                  (d_wp[d_idx] - s_w[s_idx]) * nz)
+            fn = patch_contact_force(
+                XIJ[0] * nx + XIJ[1] * ny + XIJ[2] * nz, R2IJ, s_area[s_idx],
+                d_rad[d_idx], d_m[d_idx],
+                effective_modulus(d_E[d_idx], d_poisson[d_idx], s_E[s_idx],
+                                  s_poisson[s_idx]),
+                vn, self.alpha, self.dim)
+            d_fx[d_idx] += fn * nx
+            d_fy[d_idx] += fn * ny
+            d_fz[d_idx] += fn * nz
 
 
 class HertzSurfaceReaction(Equation):
@@ -500,31 +510,26 @@ class HertzSurfaceReaction(Equation):
         super().__init__(dest, sources)
 
     def _get_helpers_(self):
-        return [hertz_normal_force, effective_modulus, surface_weight]
+        return [hertz_normal_force, effective_modulus, surface_weight,
+                patch_contact_force]
 
     def loop(self, d_idx, s_idx, s_rad, s_m, s_E, s_poisson, d_E, d_poisson,
              s_up, s_vp, s_wp, d_u, d_v, d_w, d_nx, d_ny, d_nz, d_area,
-             d_fx, d_fy, d_fz, XIJ):
+             d_fx, d_fy, d_fz, XIJ, R2IJ):
         if d_area[d_idx] > 0.0:
             nx = d_nx[d_idx]
             ny = d_ny[d_idx]
             nz = d_nz[d_idx]
-            # XIJ = x_surface - x_sphere here.
-            xn = -(XIJ[0] * nx + XIJ[1] * ny + XIJ[2] * nz)
-            overlap = s_rad[s_idx] - xn
-            if overlap > 0.0 and xn > 0.0:
-                t2 = (XIJ[0] * XIJ[0] + XIJ[1] * XIJ[1] + XIJ[2] * XIJ[2] -
-                      xn * xn)
-                w = surface_weight(t2, d_area[d_idx], self.dim)
-                if w > 0.0:
-                    e_star = effective_modulus(s_E[s_idx], s_poisson[s_idx],
-                                               d_E[d_idx], d_poisson[d_idx])
-                    kn = 4.0 / 3.0 * e_star * sqrt(s_rad[s_idx])
-                    vn = ((s_up[s_idx] - d_u[d_idx]) * nx +
-                          (s_vp[s_idx] - d_v[d_idx]) * ny +
-                          (s_wp[s_idx] - d_w[d_idx]) * nz)
-                    fn = w * hertz_normal_force(
-                        overlap, vn, kn, self.alpha * sqrt(s_m[s_idx] * kn))
-                    d_fx[d_idx] -= fn * nx
-                    d_fy[d_idx] -= fn * ny
-                    d_fz[d_idx] -= fn * nz
+            vn = ((s_up[s_idx] - d_u[d_idx]) * nx +
+                  (s_vp[s_idx] - d_v[d_idx]) * ny +
+                  (s_wp[s_idx] - d_w[d_idx]) * nz)
+            # Here XIJ = x_surface - x_sphere.
+            fn = patch_contact_force(
+                -(XIJ[0] * nx + XIJ[1] * ny + XIJ[2] * nz), R2IJ,
+                d_area[d_idx], s_rad[s_idx], s_m[s_idx],
+                effective_modulus(s_E[s_idx], s_poisson[s_idx], d_E[d_idx],
+                                  d_poisson[d_idx]),
+                vn, self.alpha, self.dim)
+            d_fx[d_idx] -= fn * nx
+            d_fy[d_idx] -= fn * ny
+            d_fz[d_idx] -= fn * nz
