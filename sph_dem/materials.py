@@ -7,17 +7,18 @@ r"""Materials and the pair properties of Hertz-Mindlin contact.
     \frac{1}{m^*} = \frac{1}{m_i} + \frac{1}{m_j}
 
 with :math:`G = E / (2 (1 + \nu))`; a plane wall has infinite radius and
-mass, so there :math:`R^* = R_i` and :math:`m^* = m_i`.
+mass, so there :math:`R^* = R_i` and :math:`m^* = m_i`. The contact loops
+evaluate these per pair (:mod:`sph_dem.contact`).
 """
 
 from dataclasses import dataclass
 from functools import lru_cache
 from math import log, pi, sqrt
 
-import numpy as np
 from scipy.integrate import solve_ivp
 from scipy.optimize import brentq
 
+from . import contact
 from .validation import require_non_negative, require_positive
 
 
@@ -42,16 +43,9 @@ class Material:
 
 
 def effective_modulus(a, b):
-    return 1.0 / ((1 - a.nu ** 2) / a.E + (1 - b.nu ** 2) / b.E)
-
-
-def effective_shear_modulus(a, b):
-    return 1.0 / ((2 - a.nu) / a.G + (2 - b.nu) / b.G)
-
-
-def harmonic(a, b=np.inf):
-    """a b / (a + b), with b = inf giving a (wall: infinite radius/mass)."""
-    return a if np.isinf(b) else a * b / (a + b)
+    """E* of two :class:`Material` s (the formula the contact loops use,
+    :func:`sph_dem.contact.effective_modulus`)."""
+    return contact.effective_modulus(a.E, a.nu, b.E, b.nu)
 
 
 def hertz_contact_time(E_star, R_star, m_star, v):
