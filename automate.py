@@ -427,9 +427,71 @@ class DEMStability(PySPHProblem):
             json.dump(summary, f, indent=1)
 
 
+class CylinderWaterEntry(PySPHProblem):
+    """Paper Fig. 13: Greenhow & Lin cylinder entry, densities 500 and
+    1000, D/dx = 20, 50, 80: penetration curves with the references, and the
+    RMS error (experiment, BEM) against run time."""
+    resolutions = (20, 50, 80)
+    densities = (500, 1000)
+
+    def get_name(self):
+        return 'cylinder_water_entry'
+
+    def setup(self):
+        self.cases = [
+            Simulation(self.input_path('rho_%d_d_dx_%d' % (rho, n)),
+                       PY + 'cylinder_water_entry.py', job_info=JOB,
+                       density=rho, d_dx=n)
+            for rho in self.densities for n in self.resolutions]
+
+    def run(self):
+        self.make_output_dir()
+        entry = load_example('cylinder_water_entry')
+        rows = []
+        fig, axes = plt.subplots(1, 2, figsize=(10, 4))
+        for ax, rho in zip(axes, self.densities):
+            x, y = entry.reference('experimental', rho)
+            ax.plot(x, y, 'ko', label='Greenhow & Lin (1983)')
+            ax.plot(*entry.reference('BEM', rho), 'b--', label='BEM')
+            ax.plot(*entry.reference('SPH', rho), 'g:',
+                    label=r'$\delta^+$-SPH, D/dx = 200')
+            times, errs_exp, errs_bem, labels = [], [], [], []
+            for n in self.resolutions:
+                res = results(self._case(rho, n))
+                c = res['curves']['penetration']
+                ax.plot(c['t_sqrt_g_over_D'], c['depth_over_D'], '-',
+                        label='sph_dem, D/dx = %d' % n)
+                e = res['errors']
+                times.append(res['run_time_s'])
+                errs_exp.append(e['rms_experiment_over_D'])
+                errs_bem.append(e['rms_bem_over_D'])
+                labels.append('%d: %d' % (rho, n))
+                rows.append([rho, n, res['n_particles'], res['n_steps'],
+                             '%.0f' % res['run_time_s'],
+                             '%.4f' % errs_exp[-1], '%.4f' % errs_bem[-1]])
+            ax.set_xlabel(r'$t\sqrt{g/D}$')
+            ax.set_ylabel('penetration / D')
+            ax.set_title(r'$\rho_b$ = %d kg/m$^3$' % rho)
+            ax.legend(fontsize=7)
+            plot_error_vs_time(
+                self.output_path('error_vs_runtime_%d.png' % rho), times,
+                {'RMS vs experiment / D': errs_exp,
+                 'RMS vs BEM / D': errs_bem}, labels)
+        fig.tight_layout()
+        fig.savefig(self.output_path('penetration.png'), dpi=200)
+        plt.close(fig)
+        write_table(self.output_path('table.md'),
+                    ['density', 'D/dx', 'particles', 'steps', 'run time [s]',
+                     'RMS vs experiment / D', 'RMS vs BEM / D'], rows)
+
+    def _case(self, rho, n):
+        return self.cases[self.densities.index(rho) * len(self.resolutions) +
+                          self.resolutions.index(n)]
+
+
 PROBLEMS = [PoiseuilleProfile, PoiseuilleErrorVsRunTime, HydrostaticPressure,
             HydrostaticErrorVsRunTime, ChungOoiImpact, KharazObliqueImpact,
-            DEMStability]
+            DEMStability, CylinderWaterEntry]
 
 if __name__ == '__main__':
     automator = Automator(simulation_dir='outputs',

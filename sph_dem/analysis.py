@@ -102,3 +102,36 @@ def write_results(output_dir, case, parameters, summary, errors, curves,
 def read_results(output_dir):
     with open(os.path.join(output_dir, 'results.json')) as f:
         return json.load(f)
+
+
+class BodyHistory:
+    """Time series of rigid bodies (:class:`sph_dem.rigid_body.
+    RigidBodies`): centre ``x``, velocity ``v``, angular velocity ``omega``
+    and the force and torque of their members (fluid and sphere contacts,
+    without weight and body-level contact) ``F_members``, ``T_members``;
+    arrays of shape (n_records, n_bodies, 3)."""
+
+    FIELDS = ('x', 'v', 'omega', 'F_members', 'T_members')
+
+    def __init__(self):
+        self.t = []
+        self.data = {k: [] for k in self.FIELDS}
+
+    def record(self, t, bodies):
+        self.t.append(t)
+        for k in self.FIELDS:
+            self.data[k].append(np.array(getattr(bodies, k), copy=True))
+
+    def save(self, path):
+        np.savez(path, t=np.asarray(self.t),
+                 **{k: np.asarray(v) for k, v in self.data.items()})
+
+    @staticmethod
+    def load(path):
+        return dict(np.load(path))
+
+
+def read_csv(path):
+    """The two columns (x, y) of a reference CSV file (no header)."""
+    data = np.loadtxt(path, delimiter=',', ndmin=2)
+    return data[:, 0], data[:, 1]

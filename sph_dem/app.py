@@ -10,6 +10,10 @@ Adds to PySPH's ``Application`` what every example needs:
   with ``SystemExit`` carrying the message;
 - ``OMP_WAIT_POLICY=PASSIVE`` by default, since two OpenMP runs on a small
   machine otherwise slow each other down by an order of magnitude;
+- with ``self.recorded_bodies`` set (a :class:`~sph_dem.rigid_body.
+  RigidBodies`), a :class:`~sph_dem.analysis.BodyHistory` recorded every
+  ``record_every`` steps and saved as ``bodies.npz`` in the output
+  directory, also when a run stops early;
 - neighbour caching on by default (PySPH's ``--cache-nnps``): the
   kick-drift-kick step evaluates two stages per neighbour update, and the
   cache saves about 20 % of the step (measured on the 20k-particle tank).
@@ -21,7 +25,7 @@ os.environ.setdefault('OMP_WAIT_POLICY', 'PASSIVE')
 
 from pysph.solver.application import Application  # noqa: E402
 
-from .analysis import run_summary, write_results  # noqa: E402
+from .analysis import BodyHistory, run_summary, write_results  # noqa: E402
 from .validation import SimulationUnstable  # noqa: E402
 
 
@@ -32,6 +36,8 @@ class SPHDEMApplication(Application):
 
     case = 'unnamed'
     watchdog = None
+    recorded_bodies = None
+    record_every = 10
 
     def initialize(self):
         self.cache_nnps = True
@@ -39,6 +45,26 @@ class SPHDEMApplication(Application):
     def post_step(self, solver):
         if self.watchdog is not None:
             self.watchdog(solver)
+        if self.recorded_bodies is not None and \
+                solver.count % self.record_every == 0:
+            self._body_history().record(self.state_time(solver),
+                                        self.recorded_bodies)
+
+    def _body_history(self):
+        if getattr(self, 'body_history', None) is None:
+            self.body_history = BodyHistory()
+            self.body_history.record(0.0, self.recorded_bodies)
+        return self.body_history
+
+    @property
+    def body_history_file(self):
+        return os.path.join(self.output_dir, 'bodies.npz')
+
+    def _save_body_history(self):
+        if self.recorded_bodies is not None:
+            history = self._body_history()
+            history.record(self.solver.t, self.recorded_bodies)
+            history.save(self.body_history_file)
 
     @staticmethod
     def state_time(solver):
@@ -61,6 +87,7 @@ class SPHDEMApplication(Application):
                 self.watchdog.check(self.particles, self.solver.t)
         except SimulationUnstable as exc:
             self.solver.dump_output()
+            self._save_body_history()
             self._write_info(self.info_filename, completed=False,
                              cpu_time=0.0)
             write_results(self.output_dir, self.case, self.parameters(),
@@ -68,6 +95,7 @@ class SPHDEMApplication(Application):
                           status='unstable', message=str(exc))
             raise SystemExit('sph_dem: run stopped: %s Outputs so far are in '
                              '%s' % (exc, self.output_dir))
+        self._save_body_history()
         self.post_process(self.info_filename)
 
     def parameters(self):

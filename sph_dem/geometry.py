@@ -109,3 +109,79 @@ def sphere_array(name, centres, radius, material, dim, **props):
         pa.add_property(prop)
         pa.get(prop)[:] = value
     return pa
+
+
+def lattice_inside(inside, lo, hi, dx):
+    """Cell-centred lattice points of the box [lo, hi] (extended outwards to
+    whole cells) for which ``inside(*coords)`` is true, as a list of
+    coordinate arrays."""
+    lo = np.asarray(lo, float)
+    n = np.ceil((np.asarray(hi, float) - lo) / dx - 1e-9).astype(int)
+    coords = _centres(lo, dx, [(0, k) for k in n])
+    keep = inside(*coords)
+    return [c[keep] for c in coords]
+
+
+def solid_body(inside, lo, hi, dx, layers, rho, origin=None):
+    """Dummy particles and mass properties of a solid immersed body.
+
+    ``inside(x, y[, z])`` tells whether a point is in the solid; the solid
+    lies in the box [lo, hi] and is sampled on the cell-centred lattice of
+    spacing ``dx`` anchored at ``origin`` (default ``lo``; use the fluid's
+    lattice origin so the body fits the fluid's gaps). The dummy particles
+    are the lattice points within ``layers`` spacings of the surface: a
+    fluid particle half a spacing outside sees into the body as far as its
+    kernel support, ``radius_scale * hdx * dx``, so
+    :func:`sph_dem.walls.wall_layers` layers fill that support. Points deeper
+    than that never meet fluid and are left out.
+
+    The mass properties are those of the whole lattice fill at density
+    ``rho`` (mass per unit depth in 2D), each cell counted with its own
+    inertia. Returns ``(coords, MassProperties)``.
+    """
+    from scipy.spatial import cKDTree
+
+    from .rigid_body import MassProperties
+    dim = len(lo)
+    origin = np.asarray(lo if origin is None else origin, float)
+    pad = (layers + 1) * dx
+    start = origin + np.floor((np.asarray(lo) - pad - origin) / dx) * dx
+    stop = np.asarray(hi, float) + pad
+    everything = lattice_inside(lambda *c: np.ones(c[0].shape, bool),
+                                start, stop, dx)
+    solid = inside(*everything)
+    if not np.any(solid):
+        raise ValueError('solid_body: no lattice point of spacing dx = %g '
+                         'lies inside the body; use a smaller dx.' % dx)
+    pts = np.c_[tuple(everything)]
+    depth, _ = cKDTree(pts[~solid]).query(pts[solid])
+    coords = [c[solid][depth <= layers * dx + 1e-9 * dx] for c in everything]
+    filled = pts[solid]
+    m = rho * dx ** dim
+    mass = m * len(filled)
+    centre = filled.mean(axis=0)
+    r = np.zeros((len(filled), 3))
+    r[:, :dim] = filled - centre
+    inertia = m * (np.sum(r * r) * np.eye(3) - r.T @ r)
+    # Each cell's own inertia: dx^2/6 about every axis of a cube; a lamina
+    # cell (2D) has dx^2/12 about x and y and dx^2/6 about z.
+    own = np.diag([1.0, 1.0, 2.0]) if dim == 2 else 2.0 * np.eye(3)
+    inertia += mass * dx ** 2 / 12.0 * own
+    full_centre = np.zeros(3)
+    full_centre[:dim] = centre
+    return coords, MassProperties(mass, tuple(full_centre), inertia)
+
+
+def disk_mass_properties(centre, radius, rho, dim):
+    """Exact mass properties of a solid disk (2D, per unit depth) or sphere
+    (3D), for a body whose lattice fill would be a few per cent off."""
+    from .rigid_body import MassProperties
+    if dim == 2:
+        mass = rho * np.pi * radius ** 2
+        inertia = mass * radius ** 2 * np.diag([0.25, 0.25, 0.5])
+    else:
+        mass = rho * 4.0 / 3.0 * np.pi * radius ** 3
+        inertia = 0.4 * mass * radius ** 2 * np.eye(3)
+    c = np.zeros(3)
+    c[:dim] = centre[:dim]
+    return MassProperties(mass, tuple(c), inertia)

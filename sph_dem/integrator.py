@@ -159,7 +159,7 @@ class RigidBodyKDKIntegrator(KickDriftKickIntegrator):
 
     def one_timestep(self, t, dt):
         self.stage1()
-        self.integrator.kick_bodies(0.5 * dt)
+        self.integrator.kick_bodies(0.5 * dt, t + 0.5 * dt)
         self.do_post_stage(0.5 * dt, 1)
 
         self.integrator.compute_continuity()
@@ -170,27 +170,29 @@ class RigidBodyKDKIntegrator(KickDriftKickIntegrator):
         self.do_post_stage(dt, 2)
 
         self.compute_accelerations(self.integrator.force_stage)
-        self.integrator.sum_body_forces()
+        self.integrator.sum_body_forces(t + dt)
 
         self.stage3()
-        self.integrator.kick_bodies(0.5 * dt)
+        self.integrator.kick_bodies(0.5 * dt, t + dt)
         self.do_post_stage(dt, 3)
 
-    def kick_bodies(self, dt):
+    def kick_bodies(self, dt, t):
+        """Half kick to time ``t`` (bodies with prescribed motion take its
+        velocity at ``t``)."""
         for bodies in self.bodies:
-            bodies.kick(dt)
+            bodies.kick(dt, t)
 
     def drift_bodies(self, dt):
         for bodies in self.bodies:
             bodies.drift(dt)
 
-    def sum_body_forces(self):
+    def sum_body_forces(self, t):
         for bodies in self.bodies:
-            bodies.sum_forces()
+            bodies.sum_forces(t)
 
     def initial_acceleration(self, t, dt):
         super().initial_acceleration(t, dt)
-        self.sum_body_forces()
+        self.sum_body_forces(t)
 
 
 class MemberStep(IntegratorStep):

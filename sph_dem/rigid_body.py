@@ -35,12 +35,24 @@ The body records are mirrored into a PySPH particle array (one particle per
 body, ``R`` with stride 9) so that they are written with the outputs.
 """
 
+from dataclasses import dataclass
+
 import numpy as np
 from pysph.base.utils import get_particle_array
 
 BODY_OUTPUT = ('x', 'y', 'z', 'u', 'v', 'w', 'm', 'R', 'Lx', 'Ly', 'Lz',
                'wx', 'wy', 'wz', 'fx', 'fy', 'fz', 'tx', 'ty', 'tz', 'pid',
                'gid', 'tag')
+
+
+@dataclass(frozen=True)
+class MassProperties:
+    """Mass [kg] (per unit depth in 2D), centre of mass and inertia (3 x 3,
+    about the centre, in the initial orientation) of a solid body, when its
+    member particles are only the dummy layers near its surface."""
+    mass: float
+    centre: tuple
+    inertia: np.ndarray
 
 
 def _skew(w):
@@ -85,19 +97,43 @@ class RigidBodies:
     omega : (n, 3) array, optional
         Initial angular velocities; the members' velocities are then set to
         the rigid motion.
+    mass_properties : list of :class:`MassProperties`, optional
+        Mass, centre and inertia of each solid body, for members that are
+        the dummy particles of an immersed body (their ``m`` is the fluid
+        mass of the SPH sums, not a share of the body's mass).
+    gravity : 3 floats
+        Acceleration of gravity; the weight is added to the members' forces.
+    contact : :class:`sph_dem.body_contact.BodyContact`, optional
+        Contact of the bodies with each other and with plane walls.
+
+    A body may be given a prescribed motion with :meth:`prescribe`: it then
+    moves as told whatever the forces, which are still summed and recorded
+    (a stirrer; a body held still while the fluid settles).
     """
 
-    def __init__(self, members, name='bodies', inertia=None, omega=None):
+    def __init__(self, members, name='bodies', inertia=None, omega=None,
+                 mass_properties=None, gravity=(0.0, 0.0, 0.0),
+                 contact=None):
         self.members = members
         self.bid = members.body_id.astype(int)
         n = self.bid.max() + 1
         self.n = n
-        m = members.m
         xm = np.c_[members.x, members.y, members.z]
         vm = np.c_[members.u, members.v, members.w]
-        self.M = np.bincount(self.bid, m, n)
-        self.x = self._sum(m[:, None] * xm) / self.M[:, None]
-        self.v = self._sum(m[:, None] * vm) / self.M[:, None]
+        if mass_properties is None:
+            m = members.m
+            self.M = np.bincount(self.bid, m, n)
+            self.x = self._sum(m[:, None] * xm) / self.M[:, None]
+        else:
+            if len(mass_properties) != n:
+                raise ValueError('mass_properties: %d given for %d bodies'
+                                 % (len(mass_properties), n))
+            self.M = np.array([p.mass for p in mass_properties], float)
+            self.x = np.array([p.centre for p in mass_properties], float)
+            inertia = [p.inertia for p in mass_properties]
+        w = members.m
+        self.v = self._sum(w[:, None] * vm) / np.bincount(
+            self.bid, w, n)[:, None]
         self.r_body = xm - self.x[self.bid]     # initial frame = body frame
         self.n_body = (np.c_[members.nx, members.ny, members.nz]
                        if 'nx' in members.properties else None)
@@ -115,11 +151,18 @@ class RigidBodies:
         if omega is None:
             omega = np.zeros((n, 3))
         self.L = np.einsum('nij,nj->ni', self.I_body, np.asarray(omega, float))
+        self.gravity = np.asarray(gravity, float)
+        self.contact = contact
+        self.kinematics = [None] * n
+        # No force before the first evaluation: the dummy particles' first
+        # pressure extrapolation then sees a body at rest, not in free fall.
         self.F = np.zeros((n, 3))
         self.T = np.zeros((n, 3))
+        self.F_members = np.zeros((n, 3))
+        self.T_members = np.zeros((n, 3))
         self.array = get_particle_array(
             name=name, x=self.x[:, 0].copy(), y=self.x[:, 1].copy(),
-            z=self.x[:, 2].copy(), m=self.M.copy(), h=np.ones(n))
+            z=self.x[:, 2].copy(), m=self.M.copy(), h=np.zeros(n))
         self.array.add_property('R', stride=9)
         for prop in ('Lx', 'Ly', 'Lz', 'wx', 'wy', 'wz', 'fx', 'fy', 'fz',
                      'tx', 'ty', 'tz'):
@@ -141,28 +184,146 @@ class RigidBodies:
         return self.omega_of(self.R, self.L)
 
     def place_members(self):
-        """Member positions and velocities from the body state."""
+        r"""Member positions and velocities from the body state, and, for
+        members that are dummy particles of the fluid (``au`` present), the
+        body's acceleration at each of them, :math:`\mathbf{a}_{cm} +
+        \boldsymbol{\alpha}\times\mathbf{r} + \boldsymbol{\omega}\times
+        (\boldsymbol{\omega}\times\mathbf{r})` from the last force and
+        torque."""
         r = np.einsum('nij,nj->ni', self.R[self.bid], self.r_body)
+        omega = self.omega
+        w = omega[self.bid]
         x = self.x[self.bid] + r
-        v = self.v[self.bid] + np.cross(self.omega[self.bid], r)
+        v = self.v[self.bid] + np.cross(w, r)
         pa = self.members
         pa.x[:], pa.y[:], pa.z[:] = x.T
         pa.u[:], pa.v[:], pa.w[:] = v.T
         if self.n_body is not None:
             n = np.einsum('nij,nj->ni', self.R[self.bid], self.n_body)
             pa.nx[:], pa.ny[:], pa.nz[:] = n.T
+        if 'au' in pa.properties:
+            a = (self.F / self.M[:, None])[self.bid] + np.cross(
+                self.angular_acceleration(omega)[self.bid], r) + np.cross(
+                w, np.cross(w, r))
+            pa.au[:], pa.av[:], pa.aw[:] = a.T
 
-    def sum_forces(self):
-        """Force and torque on each body from its members' fx, fy, fz."""
+    def angular_acceleration(self, omega):
+        r"""From :math:`\dot{\mathbf{L}} = \mathbf{T}` and
+        :math:`\mathbf{L} = \mathbf{I}\boldsymbol{\omega}`:
+        :math:`\boldsymbol{\alpha} = \mathbf{I}^{-1}(\mathbf{T} -
+        \boldsymbol{\omega}\times\mathbf{L})`, with the inertia in the
+        global frame."""
+        torque = self.T - np.cross(omega, self.L)
+        return self.omega_of(self.R, torque)
+
+    def prescribe(self, body, kinematics):
+        """Prescribe the motion of body number ``body``: ``kinematics(t)``
+        returns its centre velocity and angular velocity (two 3-vectors) at
+        time ``t``, or ``None`` once the body is free. The accelerations
+        that the dummy pressure needs are taken by central differences of
+        the velocities."""
+        self.kinematics[body] = kinematics
+
+    def _prescribed(self, t):
+        """{body: (v, omega, a, alpha)} of the bodies prescribed at t."""
+        out = {}
+        for b, kin in enumerate(self.kinematics):
+            if kin is None:
+                continue
+            now = kin(t)
+            if now is None:
+                continue
+            eps = 1e-6
+            later, earlier = kin(t + eps), kin(max(t - eps, 0.0))
+            span = t + eps - max(t - eps, 0.0)
+            if later is None or earlier is None:
+                later = earlier = now
+            v, w = (np.asarray(c, float) for c in now)
+            a = (np.asarray(later[0]) - np.asarray(earlier[0])) / span
+            alpha = (np.asarray(later[1]) - np.asarray(earlier[1])) / span
+            out[b] = (v, w, a, alpha)
+        return out
+
+    def sum_forces(self, t=0.0):
+        """Force and torque on each body: its members' ``fx, fy, fz`` (fluid,
+        contact with spheres), its weight, and body-level contact
+        (:class:`sph_dem.body_contact.BodyContact`) if any. Immersed bodies
+        then solve for their acceleration with the dummy pressure implicit
+        (:meth:`solve_implicit_dummy_pressure`)."""
         pa = self.members
         f = np.c_[pa.fx, pa.fy, pa.fz]
         r = np.c_[pa.x, pa.y, pa.z] - self.x[self.bid]
-        self.F = self._sum(f)
-        self.T = self._sum(np.cross(r, f))
+        self.F_members = self._sum(f)
+        self.T_members = self._sum(np.cross(r, f))
+        F_other = self.M[:, None] * self.gravity
+        T_other = np.zeros((self.n, 3))
+        if self.contact is not None:
+            fc, tc = self.contact.forces(self)
+            F_other += fc
+            T_other += tc
+        if 'xbar_x' in pa.properties:
+            self.solve_implicit_dummy_pressure(r, F_other, T_other)
+        else:
+            self.F = self.F_members + F_other
+            self.T = self.T_members + T_other
+        for b, (v, w, a, alpha) in self._prescribed(t).items():
+            # The force and torque that produce the prescribed motion.
+            I_world = self.R[b] @ self.I_body[b] @ self.R[b].T
+            self.F[b] = self.M[b] * a
+            self.T[b] = I_world @ alpha + np.cross(w, self.L[b])
 
-    def kick(self, dt):
+    def solve_implicit_dummy_pressure(self, r, F_other, T_other):
+        r"""Body accelerations with the dummy pressure taken at the new
+        acceleration (:mod:`sph_dem.coupling`). The fluid force was computed
+        with the members' previous accelerations :math:`\mathbf{a}^{old}_d`;
+        at accelerations :math:`\mathbf{a}_d = \mathbf{a} +
+        \boldsymbol{\alpha}\times\mathbf{r}_d + \mathbf{c}_d` (centripetal
+        :math:`\mathbf{c}_d`) it is
+
+        .. math::
+            \mathbf{F}_d = \mathbf{F}^{old}_d - \mathbf{G}_d\,
+            \bar{\mathbf{x}}_d\cdot(\mathbf{a}_d - \mathbf{a}^{old}_d),
+
+        so :math:`(\mathcal{M} + \mathbf{B})[\mathbf{a};
+        \boldsymbol{\alpha}] = \mathbf{b}` with the 6 x 6 mass matrix
+        :math:`\mathcal{M}` (mass, global inertia) and :math:`\mathbf{B} =
+        \sum_d [\mathbf{G}_d; \mathbf{r}_d\times\mathbf{G}_d]
+        [\bar{\mathbf{x}}_d; \mathbf{r}_d\times\bar{\mathbf{x}}_d]^T`.
+        ``F`` and ``T`` are then the force and torque that give this motion,
+        and ``F_members``, ``T_members`` the fluid's share of them."""
+        pa = self.members
+        xbar = np.c_[pa.xbar_x, pa.xbar_y, pa.xbar_z]
+        G = np.c_[pa.gp_x, pa.gp_y, pa.gp_z]
+        a_old = np.c_[pa.au, pa.av, pa.aw]
+        w = self.omega
+        c = np.cross(w[self.bid], np.cross(w[self.bid], r))
+        # Force at a_d = c_d: the part that does not depend on (a, alpha).
+        shift = np.sum(xbar * (c - a_old), axis=1)[:, None] * G
+        F0 = self.F_members - self._sum(shift)
+        T0 = self.T_members - self._sum(np.cross(r, shift))
+        g6 = np.c_[G, np.cross(r, G)]
+        q6 = np.c_[xbar, np.cross(r, xbar)]
+        B = np.zeros((self.n, 6, 6))
+        np.add.at(B, self.bid, g6[:, :, None] * q6[:, None, :])
+        A = B.copy()
+        A[:, :3, :3] += self.M[:, None, None] * np.eye(3)
+        I_world = np.einsum('nij,njk,nlk->nil', self.R, self.I_body, self.R)
+        A[:, 3:, 3:] += I_world
+        rhs = np.c_[F0 + F_other, T0 + T_other - np.cross(w, self.L)]
+        acc = np.linalg.solve(A, rhs[..., None])[..., 0]
+        a, alpha = acc[:, :3], acc[:, 3:]
+        self.F = self.M[:, None] * a
+        self.T = np.einsum('nij,nj->ni', I_world, alpha) + np.cross(w,
+                                                                     self.L)
+        self.F_members = self.F - F_other
+        self.T_members = self.T - T_other
+
+    def kick(self, dt, t=0.0):
         self.v += dt * self.F / self.M[:, None]
         self.L += dt * self.T
+        for b, (v, w, _, _) in self._prescribed(t).items():
+            self.v[b] = v
+            self.L[b] = self.R[b] @ self.I_body[b] @ self.R[b].T @ w
         self.place_members()
         self.mirror()
 

@@ -24,6 +24,7 @@ from pysph.base import kernels
 from pysph.sph.equation import Group, MultiStageEquations
 from pysph.sph.scheme import Scheme
 
+from .coupling import FluidForceOnBody
 from .contact import (DEMBodyForce, HertzMindlinPlaneContact,
                       HertzMindlinSphereContact, HertzPlaneContact,
                       HertzSphereContact, HertzSurfaceContact,
@@ -63,8 +64,12 @@ MEMBER_PROPS = ('x', 'y', 'z', 'u', 'v', 'w', 'm', 'h', 'rho', 'fx', 'fy',
 # Members that spheres can touch: outward normal, patch area (0 inside the
 # body), material.
 SURFACE_PROPS = ('nx', 'ny', 'nz', 'area', 'E', 'poisson')
+# Members of a body immersed in fluid are its dummy (wall) particles too.
+IMMERSED_PROPS = ('p', 'rho', 'au', 'av', 'aw', 'ug', 'vg', 'wg', 'wij',
+                  'xbar_x', 'xbar_y', 'xbar_z', 'gp_x', 'gp_y', 'gp_z')
 MEMBER_OUTPUT = ('x', 'y', 'z', 'u', 'v', 'w', 'm', 'h', 'body_id', 'gid',
                  'pid', 'tag')
+IMMERSED_OUTPUT = ('p', 'rho', 'fx', 'fy', 'fz')
 SPHERE_OUTPUT = ('x', 'y', 'z', 'u', 'v', 'w', 'wx', 'wy', 'wz', 'fx', 'fy',
                  'fz', 'm', 'rad', 'h', 'gid', 'pid', 'tag')
 
@@ -333,7 +338,7 @@ class SPHDEMScheme(Scheme):
         return MultiStageEquations([self._continuity_stage(), forces])
 
     def _continuity_stage(self):
-        sources = self.fluids + self.walls
+        sources = self.fluids + self.walls + self.rigid_bodies
         eqs = []
         for f in self.fluids:
             eqs.append(ContinuityEquation(dest=f, sources=sources))
@@ -352,22 +357,25 @@ class SPHDEMScheme(Scheme):
                 for f in self.fluids
             ], real=False))
         gx, gy, gz = self.gravity
-        if self.walls:
+        if self.fluids and (self.walls or self.rigid_bodies):
             groups.append(Group(equations=[
                 AdamiWallState(dest=w, sources=self.fluids, rho0=self.rho0,
                                c0=self.c0, gx=gx, gy=gy, gz=gz)
-                for w in self.walls
+                for w in self.walls + self.rigid_bodies
             ], real=False))
         if self.fluids:
             groups.append(Group(equations=self._momentum_equations()))
         if self.spheres:
             groups.append(Group(equations=self._contact_equations()))
         if self.rigid_bodies:
-            gx, gy, gz = self.gravity
             eqs = []
             for b in self.rigid_bodies:
-                eqs.append(DEMBodyForce(dest=b, sources=None, gx=gx, gy=gy,
-                                        gz=gz))
+                # Zero the member sums; the bodies add their own weight.
+                eqs.append(DEMBodyForce(dest=b, sources=None))
+                if self.fluids:
+                    eqs.append(FluidForceOnBody(
+                        dest=b, sources=self.fluids, nu=self.nu,
+                        alpha=self.alpha, c0=self.c0))
                 if self.spheres:
                     eqs.append(HertzSurfaceReaction(
                         dest=b, sources=self.spheres, dim=self.dim,
@@ -377,7 +385,8 @@ class SPHDEMScheme(Scheme):
         return groups
 
     def _momentum_equations(self):
-        everything = self.fluids + self.walls
+        boundaries = self.walls + self.rigid_bodies
+        everything = self.fluids + boundaries
         eqs = []
         for f in self.fluids:
             eqs.append(PressureGradient(dest=f, sources=everything))
@@ -387,9 +396,9 @@ class SPHDEMScheme(Scheme):
             if self.nu > 0.0:
                 eqs.append(LaminarViscosity(dest=f, sources=self.fluids,
                                             nu=self.nu, eta=VISCOUS_ETA))
-                if self.walls:
+                if boundaries:
                     eqs.append(LaminarViscosityGhost(
-                        dest=f, sources=self.walls, nu=self.nu))
+                        dest=f, sources=boundaries, nu=self.nu))
             if any(self.gravity):
                 gx, gy, gz = self.gravity
                 eqs.append(BodyForce(dest=f, sources=None, gx=gx, gy=gy,
@@ -451,24 +460,41 @@ class SPHDEMScheme(Scheme):
                 self._setup_spheres(pa, clean)
             elif pa.name in self.rigid_bodies:
                 props = MEMBER_PROPS + (SURFACE_PROPS if self.spheres else ())
+                output = MEMBER_OUTPUT
+                if self.fluids:
+                    props += IMMERSED_PROPS
+                    output += IMMERSED_OUTPUT
                 self._ensure_properties(pa, props, clean)
-                pa.set_output_arrays(list(MEMBER_OUTPUT))
+                pa.set_output_arrays(list(output))
 
     def make_rigid_bodies(self, members, name='bodies', inertia=None,
-                          omega=None, max_angle=0.02):
+                          omega=None, max_angle=0.02, mass_properties=None,
+                          contact=None):
         """The :class:`RigidBodies` of a member array (after
         :meth:`setup_properties`), stepped by the integrator; add its
         ``array`` to the particles for output. Lowers the time step so that
-        no body turns by more than ``max_angle`` radians a step."""
+        no body turns by more than ``max_angle`` radians a step, and, with a
+        :class:`sph_dem.body_contact.BodyContact`, to its contact limit.
+
+        Immersed bodies (a scheme with fluid) need ``mass_properties``
+        (:func:`sph_dem.geometry.solid_body`): their members are dummy
+        particles whose ``m`` is the fluid's."""
         if members.name not in self.rigid_bodies:
             raise ValueError('make_rigid_bodies: %r is not among the '
                              'scheme\'s rigid_bodies %s'
                              % (members.name, self.rigid_bodies))
+        if self.fluids and mass_properties is None:
+            raise ValueError('make_rigid_bodies: bodies immersed in fluid '
+                             'need mass_properties (see sph_dem.geometry.'
+                             'solid_body); their members carry fluid mass.')
         bodies = RigidBodies(members, name=name, inertia=inertia,
-                             omega=omega)
+                             omega=omega, mass_properties=mass_properties,
+                             gravity=self.gravity, contact=contact)
         self.bodies.append(bodies)
         if self.solver is not None:
             dt = bodies.time_step(max_angle)
+            if contact is not None:
+                dt = min(dt, contact.time_step(bodies))
             if dt < self.solver.dt or not (self.fluids or self.spheres):
                 self.solver.dt = dt
         return bodies

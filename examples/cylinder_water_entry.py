@@ -1,0 +1,199 @@
+"""Free-falling circular cylinder entering calm water (Greenhow & Lin 1983).
+
+A cylinder of diameter D = 0.11 m (the paper's text calls it the radius)
+and density 500 or 1000 kg/m^3 reaches the free surface at
+v0 = sqrt(2 g 0.445) = 2.955 m/s, as if released with its centre 0.5 m
+above the water; it is started touching the surface with that speed.
+Water: rho = 1000, nu = 1e-6, no artificial viscosity (delta-SPH density
+diffusion only). The tank is 8 D wide and 4 D deep: the density-1000
+cylinder reaches 2.5 D by t = 0.16 s, and the published script's 0.3 m of
+water let the bottom feel it.
+
+Compared with the experiment (Greenhow & Lin), the BEM solution of Sun &
+Faltinsen (2006) and the delta-plus-SPH of Sun et al. (2018): penetration
+of the cylinder's bottom / D against t sqrt(g / D). Named errors: the RMS
+difference from the experiment and from the BEM curve, in units of D. Two
+of the six density-1000 experimental points lie deeper than free fall
+would take the cylinder (digitising errors); they are left out of the
+error and listed in ``results.json``.
+
+    python examples/cylinder_water_entry.py                 # D/dx = 20, 500
+    python examples/cylinder_water_entry.py --d-dx 50 --density 1000
+"""
+
+import os
+
+import numpy as np
+
+from sph_dem.analysis import BodyHistory, read_csv, refdata_dir, rms
+from sph_dem.app import SPHDEMApplication
+from sph_dem.geometry import (block, box_walls, disk_mass_properties,
+                              particle_array, solid_body)
+from sph_dem.scheme import SPHDEMScheme
+from sph_dem.validation import Watchdog, require_choice, require_positive
+from sph_dem.walls import wall_layers
+
+RHO0, G, NU = 1000.0, 9.81, 1e-6
+D = 0.11
+V0 = np.sqrt(2 * G * 0.445)
+WIDTH, DEPTH = 8 * D, 4 * D
+REF = 'greenhow_lin_1983'
+
+
+def reference(kind, density):
+    """(x, y) of a reference curve, sorted by x: kind is 'experimental',
+    'BEM' or 'SPH'."""
+    path = os.path.join(refdata_dir(REF), 'sun_2018_falling_%d_rho_%s_data'
+                        '.csv' % (density, kind))
+    x, y = read_csv(path)
+    order = np.argsort(x)
+    return x[order], y[order]
+
+
+def free_fall_depth(t):
+    """Penetration / D of a cylinder falling freely from v0."""
+    return (V0 * t + 0.5 * G * t ** 2) / D
+
+
+def beyond_free_fall(x, y, tolerance=0.01):
+    """Experimental points (x = t sqrt(g/D), y = depth / D) deeper than free
+    fall by more than the digitising tolerance (in D)."""
+    return y > free_fall_depth(x / np.sqrt(G / D)) + tolerance
+
+
+class CylinderWaterEntry(SPHDEMApplication):
+    case = 'cylinder_water_entry'
+    record_every = 5
+
+    def add_user_options(self, group):
+        group.add_argument('--d-dx', type=float, default=20.0, dest='d_dx',
+                           help='Resolution D / dx (20, 50, 80).')
+        group.add_argument('--density', type=int, default=500,
+                           help='Cylinder density [kg/m^3]: 500 or 1000.')
+        group.add_argument('--hdx', type=float, default=1.2,
+                           help='Smoothing length over particle spacing.')
+        group.add_argument('--c0-factor', type=float, default=10.0,
+                           dest='c0_factor',
+                           help='Sound speed over the entry speed.')
+
+    def consume_user_options(self):
+        o = self.options
+        require_positive('--d-dx', o.d_dx, 'Use 20, 50 or 80.')
+        require_choice('--density', o.density, (500, 1000))
+        require_positive('--hdx', o.hdx)
+        require_positive('--c0-factor', o.c0_factor)
+        self.dx = D / o.d_dx
+        c0 = o.c0_factor * V0
+        self.scheme.configure(c0=c0, h0=o.hdx * self.dx, u_max=V0,
+                              gravity=(0.0, -G, 0.0))
+
+    def create_scheme(self):
+        return SPHDEMScheme(dim=2, fluids=['fluid'], walls=['wall'],
+                            rigid_bodies=['cylinder'], rho0=RHO0, c0=1.0,
+                            h0=1.0, nu=NU, alpha=0.0)
+
+    def configure_scheme(self):
+        tf = self.options.final_time or 0.16
+        self.scheme.configure_solver(tf=tf, output_at_times=np.linspace(
+            0.0, tf, 9)[1:], pfreq=10**9)
+
+    def create_tank(self):
+        """Still water (hydrostatic) and the tank's walls."""
+        o, dx = self.options, self.dx
+        layers = wall_layers(self.scheme.get_kernel(), o.hdx)
+        fluid = particle_array('fluid', block(dx, (0, 0), (WIDTH, DEPTH)),
+                               dx, RHO0, o.hdx)
+        wall = particle_array('wall', box_walls(
+            dx, (0, 0), (WIDTH, DEPTH + D), layers, ('-x', '+x', '-y')),
+            dx, RHO0, o.hdx)
+        self.scheme.setup_properties([fluid, wall])
+        K = RHO0 * self.scheme.c0 ** 2
+        fluid.rho[:] = RHO0 * (1 + RHO0 * G * (DEPTH - fluid.y) / K)
+        fluid.p[:] = K * (fluid.rho / RHO0 - 1.0)
+        return fluid, wall
+
+    def create_particles(self):
+        o, dx = self.options, self.dx
+        layers = wall_layers(self.scheme.get_kernel(), o.hdx)
+        fluid, wall = self.create_tank()
+        centre = np.array([0.5 * WIDTH, DEPTH + 0.5 * D])
+
+        def inside(x, y):
+            return (x - centre[0]) ** 2 + (y - centre[1]) ** 2 < 0.25 * D * D
+        xy, _ = solid_body(inside, centre - 0.5 * D, centre + 0.5 * D, dx,
+                           layers, o.density, origin=(0.0, 0.0))
+        cylinder = particle_array('cylinder', xy, dx, RHO0, o.hdx,
+                                  body_id=np.zeros(xy[0].size, int))
+        self.scheme.setup_properties([cylinder])
+        cylinder.v[:] = -V0
+        mass = disk_mass_properties(centre, 0.5 * D, o.density, 2)
+        self.bodies = self.scheme.make_rigid_bodies(cylinder,
+                                                    mass_properties=[mass])
+        self.recorded_bodies = self.bodies
+        pad = (layers + 1) * dx
+        self.watchdog = Watchdog({
+            'fluid': ((-pad, -pad), (WIDTH + pad, DEPTH + 20 * D)),
+            'bodies': ((0.0, 0.0), (WIDTH, DEPTH + D))})
+        return [fluid, wall, cylinder, self.bodies.array]
+
+    def post_process(self, info_fname):
+        self.read_info(info_fname)
+        o = self.options
+        h = BodyHistory.load(self.body_history_file)
+        tau = h['t'] * np.sqrt(G / D)
+        depth = (DEPTH - (h['x'][:, 0, 1] - 0.5 * D)) / D
+        x_exp, y_exp = reference('experimental', o.density)
+        physical = ~beyond_free_fall(x_exp, y_exp)
+        used = physical & (x_exp <= tau[-1] + 1e-9)
+        x_bem, y_bem = reference('BEM', o.density)
+        bem = x_bem <= tau[-1]
+        errors = {
+            'rms_experiment_over_D': rms(np.interp(x_exp[used], tau, depth) -
+                                         y_exp[used]),
+            'rms_bem_over_D': rms(np.interp(x_bem[bem], tau, depth) -
+                                  y_bem[bem]),
+        }
+        curves = {'penetration': {'t_sqrt_g_over_D': tau, 'depth_over_D':
+                                  depth},
+                  'velocity': {'t': h['t'], 'v': h['v'][:, 0, 1]}}
+        out = self.save_results(
+            errors, curves, excluded_experimental_points=[
+                [float(a), float(b)] for a, b in
+                zip(x_exp[~physical], y_exp[~physical])],
+            dx=self.dx)
+        self._plot(tau, depth)
+        print('Cylinder water entry (D/dx = %g, rho = %d):' % (o.d_dx,
+                                                               o.density),
+              {k: '%.4f' % v for k, v in errors.items()})
+        return out
+
+    def _plot(self, tau, depth):
+        import matplotlib
+        matplotlib.use('Agg')
+        import matplotlib.pyplot as plt
+        o = self.options
+        fig, ax = plt.subplots(figsize=(5, 4))
+        x, y = reference('experimental', o.density)
+        bad = beyond_free_fall(x, y)
+        ax.plot(x[~bad], y[~bad], 'ko', label='Greenhow & Lin (1983)')
+        if bad.any():
+            ax.plot(x[bad], y[bad], 'kx', label='beyond free fall '
+                    '(left out)')
+        for kind, style, label in (('BEM', 'b--', 'BEM, Sun & Faltinsen'),
+                                   ('SPH', 'g:', r'$\delta^+$-SPH, Sun '
+                                    'et al.')):
+            ax.plot(*reference(kind, o.density), style, label=label)
+        ax.plot(tau, depth, 'r-', label='sph_dem, D/dx = %g' % o.d_dx)
+        ax.set_xlabel(r'$t\sqrt{g/D}$')
+        ax.set_ylabel('penetration / D')
+        ax.set_title(r'$\rho_b$ = %d kg/m$^3$' % o.density)
+        ax.legend(fontsize=8)
+        fig.tight_layout()
+        fig.savefig(os.path.join(self.output_dir, 'penetration.png'),
+                    dpi=150)
+        plt.close(fig)
+
+
+if __name__ == '__main__':
+    app = CylinderWaterEntry()
+    app.run()

@@ -1,0 +1,168 @@
+r"""DEM contact of immersed rigid bodies (:class:`sph_dem.rigid_body.
+RigidBodies`), evaluated per body in numpy.
+
+Immersed bodies are few (tens) and large next to the fluid spacing, so
+their contacts are found and summed on body level instead of through the
+fluid's neighbour search (whose cell size would otherwise grow to a body
+diameter). The law is the one of :mod:`sph_dem.contact`, through the same
+helper functions: Hertz normal force with :math:`\delta^{1/4}` damping whose
+coefficient gives the requested restitution,
+
+.. math::
+    F_n = \max(0,\; k_n\delta^{3/2} - \alpha\sqrt{m^* k_n}\,\delta^{1/4}
+    v_n), \qquad k_n = \tfrac43 E^*\sqrt{R^*}.
+
+Two kinds of shape:
+
+- bodies with a contact ``radius`` (disks and spheres) touch each other and
+  the plane walls with their centre and radius, as DEM spheres do;
+- other bodies touch the plane walls through their surface dummy particles,
+  each a small sphere of radius ``point_radius`` (half the spacing), with
+  the body's mass as :math:`m^*`; the torque follows from where they touch.
+
+Contacts are frictionless: a tangential law for immersed bodies is not
+implemented yet.
+"""
+
+import numpy as np
+
+from .contact import effective_modulus, hertz_normal_force
+from .materials import hertz_contact_time, hertz_damping_coefficient
+
+
+class BodyContact:
+    """Contact of rigid bodies with each other and with plane walls.
+
+    Parameters
+    ----------
+    material : :class:`sph_dem.materials.Material`
+        Material of the bodies.
+    radius : sequence of float or None
+        Contact radius of each body (disks, spheres); ``None`` for bodies
+        that touch the walls through their surface particles.
+    planes : sequence of :class:`sph_dem.scheme.PlaneWall`
+    wall_material : Material
+        Needed with planes.
+    restitution, wall_restitution : float
+        Body-body and body-wall restitution, in (0, 1].
+    point_radius : float
+        Radius of a surface particle in wall contact (half the spacing).
+    v_max, steps_per_contact : float, int
+        The time step is the Hertz contact time at impact speed ``v_max``
+        of the stiffest pair over ``steps_per_contact``.
+    """
+
+    def __init__(self, material, radius=None, planes=(), wall_material=None,
+                 restitution=1.0, wall_restitution=1.0, point_radius=None,
+                 v_max=1.0, steps_per_contact=50):
+        if planes and wall_material is None:
+            raise ValueError('BodyContact: wall_material is needed with '
+                             'plane walls.')
+        if radius is None and planes and point_radius is None:
+            raise ValueError('BodyContact: give the bodies a contact radius, '
+                             'or point_radius (half the particle spacing) '
+                             'for contact through their surface particles.')
+        self.material = material
+        self.radius = None if radius is None else np.asarray(radius, float)
+        self.planes = list(planes)
+        self.wall_material = wall_material
+        self.alpha = hertz_damping_coefficient(restitution)
+        self.alpha_wall = hertz_damping_coefficient(wall_restitution)
+        self.point_radius = point_radius
+        self.v_max = v_max
+        self.steps_per_contact = steps_per_contact
+        self.max_overlap = 0.0
+
+    def time_step(self, bodies):
+        """Hertz contact time of the lightest body against another (sphere
+        bodies) or a wall, at ``v_max``, over ``steps_per_contact``."""
+        mat = self.material
+        m = bodies.M.min()
+        times = []
+        if self.radius is not None:
+            r = self.radius.min()
+            if bodies.n > 1:
+                times.append(hertz_contact_time(
+                    effective_modulus(mat.E, mat.nu, mat.E, mat.nu),
+                    0.5 * r, 0.5 * m, self.v_max))
+        else:
+            r = self.point_radius
+        if self.planes:
+            times.append(hertz_contact_time(
+                effective_modulus(mat.E, mat.nu, self.wall_material.E,
+                                  self.wall_material.nu), r, m, self.v_max))
+        return min(times) / self.steps_per_contact if times else np.inf
+
+    def forces(self, bodies):
+        """Contact force and torque on each body, ``(n, 3)`` arrays each.
+        Also records the largest overlap relative to the contact radius."""
+        F = np.zeros((bodies.n, 3))
+        T = np.zeros((bodies.n, 3))
+        self.max_overlap = 0.0
+        if self.radius is not None:
+            self._sphere_pairs(bodies, F)
+            self._sphere_planes(bodies, F)
+        elif self.planes:
+            self._points_on_planes(bodies, F, T)
+        return F, T
+
+    def _hertz(self, overlap, vn, e_star, r_star, m_star, alpha):
+        kn = 4.0 / 3.0 * e_star * np.sqrt(r_star)
+        return hertz_normal_force(overlap, vn, kn,
+                                  alpha * np.sqrt(m_star * kn))
+
+    def _sphere_pairs(self, bodies, F):
+        n = bodies.n
+        if n < 2:
+            return
+        mat = self.material
+        e_star = effective_modulus(mat.E, mat.nu, mat.E, mat.nu)
+        d = bodies.x[:, None, :] - bodies.x[None, :, :]
+        dist = np.linalg.norm(d, axis=2)
+        reach = self.radius[:, None] + self.radius[None, :]
+        i_s, j_s = np.nonzero(np.triu(dist < reach, 1))
+        for i, j in zip(i_s, j_s):
+            normal = d[i, j] / dist[i, j]      # from j to i
+            overlap = reach[i, j] - dist[i, j]
+            vn = np.dot(bodies.v[i] - bodies.v[j], normal)
+            ri, rj = self.radius[i], self.radius[j]
+            mi, mj = bodies.M[i], bodies.M[j]
+            fn = self._hertz(overlap, vn, e_star, ri * rj / (ri + rj),
+                             mi * mj / (mi + mj), self.alpha)
+            F[i] += fn * normal
+            F[j] -= fn * normal
+            self.max_overlap = max(self.max_overlap, overlap / min(ri, rj))
+
+    def _sphere_planes(self, bodies, F):
+        if not self.planes:
+            return
+        mat, wall = self.material, self.wall_material
+        e_star = effective_modulus(mat.E, mat.nu, wall.E, wall.nu)
+        for plane in self.planes:
+            p, nrm = np.asarray(plane.point), np.asarray(plane.normal)
+            overlap = self.radius - (bodies.x - p) @ nrm
+            for i in np.nonzero(overlap > 0.0)[0]:
+                fn = self._hertz(overlap[i], bodies.v[i] @ nrm, e_star,
+                                 self.radius[i], bodies.M[i],
+                                 self.alpha_wall)
+                F[i] += fn * nrm
+                self.max_overlap = max(self.max_overlap,
+                                       overlap[i] / self.radius[i])
+
+    def _points_on_planes(self, bodies, F, T):
+        pa = bodies.members
+        mat, wall = self.material, self.wall_material
+        e_star = effective_modulus(mat.E, mat.nu, wall.E, wall.nu)
+        xm = np.c_[pa.x, pa.y, pa.z]
+        vm = np.c_[pa.u, pa.v, pa.w]
+        rp = self.point_radius
+        for plane in self.planes:
+            p, nrm = np.asarray(plane.point), np.asarray(plane.normal)
+            overlap = rp - (xm - p) @ nrm
+            for k in np.nonzero(overlap > 0.0)[0]:
+                b = bodies.bid[k]
+                fn = self._hertz(overlap[k], vm[k] @ nrm, e_star, rp,
+                                 bodies.M[b], self.alpha_wall)
+                F[b] += fn * nrm
+                T[b] += np.cross(xm[k] - bodies.x[b], fn * nrm)
+                self.max_overlap = max(self.max_overlap, overlap[k] / rp)

@@ -1,0 +1,192 @@
+"""Fluid-body coupling: the force on dummy particles against a hand sum,
+equal and opposite to what the fluid feels; prescribed motion; a body in
+still water (buoyancy, no drift, no spin); the scheme's lean assembly."""
+
+import numpy as np
+import pytest
+from pysph.base.kernels import QuinticSpline
+from pysph.base.utils import get_particle_array
+from pysph.sph.equation import Group
+from pysph.tools.sph_evaluator import SPHEvaluator
+
+from sph_dem.analysis import read_results
+from sph_dem.coupling import FluidForceOnBody
+from sph_dem.fluid import (LaminarViscosityGhost, MonaghanArtificialViscosity,
+                           PressureGradient, VISCOUS_ETA)
+from sph_dem.geometry import solid_body
+from sph_dem.integrator import KickDriftKickIntegrator, RigidBodyKDKIntegrator
+from sph_dem.rigid_body import RigidBodies
+from sph_dem.scheme import (FLUID_PROPS, IMMERSED_PROPS, MEMBER_PROPS,
+                            SPHDEMScheme)
+
+H, NU, ALPHA, C0 = 0.1, 1e-3, 0.2, 20.0
+KERNEL = QuinticSpline(dim=2)
+FLUID = dict(x=[0.05, -0.04, 0.02], y=[0.03, 0.05, -0.07],
+             u=[-0.3, 0.2, 0.0], v=[0.1, -0.1, 0.4],
+             rho=[1002.0, 998.0, 1000.5], p=[800.0, -400.0, 200.0],
+             m=[1.2, 0.9, 1.05])
+MEMBER = dict(x=[0.01, -0.03], y=[-0.08, -0.09], u=[0.05, 0.05],
+              v=[-0.2, -0.2], rho=[1000.0, 1001.0], m=[1.0, 1.0],
+              ug=[-0.2, 0.1], vg=[0.3, -0.1], p=[50.0, 70.0],
+              wij=[3.0, 2.5], body_id=[0, 0])
+
+
+def _array(name, data, props):
+    pa = get_particle_array(name=name, h=np.full(len(data['x']), H),
+                            **{k: np.array(v, float) for k, v in
+                               data.items() if k != 'body_id'})
+    for prop in props:
+        if isinstance(prop, str) and prop not in pa.properties:
+            pa.add_property(prop)
+    return pa
+
+
+@pytest.fixture(scope='module')
+def evaluated():
+    fluid = _array('fluid', FLUID, FLUID_PROPS)
+    member = _array('member', MEMBER, MEMBER_PROPS[:-1] + IMMERSED_PROPS)
+    groups = [
+        Group([PressureGradient('fluid', ['member']),
+               MonaghanArtificialViscosity('fluid', ['member'], alpha=ALPHA,
+                                           c0=C0),
+               LaminarViscosityGhost('fluid', ['member'], nu=NU)]),
+        Group([FluidForceOnBody('member', ['fluid'], nu=NU, alpha=ALPHA,
+                                c0=C0)]),
+    ]
+    SPHEvaluator([fluid, member], groups, dim=2, kernel=KERNEL).evaluate()
+    return fluid, member
+
+
+def _pairs():
+    for d in range(2):
+        for f in range(3):
+            xdf = np.array([MEMBER['x'][d] - FLUID['x'][f],
+                            MEMBER['y'][d] - FLUID['y'][f], 0.0])
+            r = np.linalg.norm(xdf)
+            if r < KERNEL.radius_scale * H:
+                grad = [0.0, 0.0, 0.0]
+                KERNEL.gradient(list(xdf), r, H, grad)
+                yield d, f, xdf, r, KERNEL.kernel(list(xdf), r, H), \
+                    np.array(grad)
+
+
+def test_fluid_force_on_body_is_equal_and_opposite(evaluated):
+    fluid, member = evaluated
+    assert len(list(_pairs())) >= 4
+    on_fluid = (np.asarray(FLUID['m'])[:, None] *
+                np.c_[fluid.au, fluid.av]).sum(axis=0)
+    on_body = np.c_[member.fx, member.fy].sum(axis=0)
+    assert np.abs(on_body).max() > 0.1
+    np.testing.assert_allclose(on_body, -on_fluid, rtol=1e-10)
+
+
+def test_fluid_force_on_body_by_hand(evaluated):
+    _, member = evaluated
+    force = np.zeros((2, 3))
+    xbar, gp = np.zeros((2, 3)), np.zeros((2, 3))
+    for d, f, xdf, r, w, dw in _pairs():
+        md, mf = MEMBER['m'][d], FLUID['m'][f]
+        rd, rf = MEMBER['rho'][d], FLUID['rho'][f]
+        vdf = np.array([MEMBER['u'][d] - FLUID['u'][f],
+                        MEMBER['v'][d] - FLUID['v'][f], 0.0])
+        pi = 0.0
+        if vdf @ xdf < 0:
+            pi = -ALPHA * C0 * H * (vdf @ xdf) / (r * r + 0.01 * H * H) / (
+                0.5 * (rd + rf))
+        force[d] -= md * mf * (MEMBER['p'][d] / rd ** 2 +
+                               FLUID['p'][f] / rf ** 2 + pi) * dw
+        ghost = np.array([MEMBER['ug'][d], MEMBER['vg'][d], 0.0])
+        vf = np.array([FLUID['u'][f], FLUID['v'][f], 0.0])
+        force[d] -= (md * mf * 4 * NU * (xdf @ dw) / ((rd + rf) * (
+            r * r + VISCOUS_ETA * H * H))) * (vf - ghost)
+        xbar[d] += rf * xdf * w / MEMBER['wij'][d]
+        gp[d] -= md * mf * dw / rd ** 2
+    np.testing.assert_allclose(np.c_[member.fx, member.fy], force[:, :2],
+                               rtol=1e-10)
+    np.testing.assert_allclose(np.c_[member.xbar_x, member.xbar_y],
+                               xbar[:, :2], rtol=1e-10)
+    np.testing.assert_allclose(np.c_[member.gp_x, member.gp_y], gp[:, :2],
+                               rtol=1e-10)
+
+
+def test_solid_body_keeps_the_layers_the_kernel_sees():
+    dx = 0.01
+    xy, mass = solid_body(lambda x, y: (np.abs(x) < 0.1) & (np.abs(y) < 0.05),
+                          (-0.1, -0.05), (0.1, 0.05), dx, 3, 2000.0,
+                          origin=(0.0, 0.0))
+    # A 20 x 10 block less its 14 x 4 core.
+    assert xy[0].size == 200 - 56
+    assert mass.mass == pytest.approx(2000.0 * 0.2 * 0.1)
+    assert mass.inertia[2, 2] == pytest.approx(
+        mass.mass * (0.2 ** 2 + 0.1 ** 2) / 12.0)
+    assert np.allclose(mass.centre, 0.0, atol=1e-15)
+
+
+def test_prescribed_motion_is_followed_and_its_force_recorded():
+    members = get_particle_array(name='b', x=np.array([-0.1, 0.1]),
+                                 y=np.zeros(2), m=np.ones(2), h=np.ones(2))
+    for prop in ('fx', 'fy', 'fz'):
+        members.add_property(prop)
+    members.add_property('body_id', type='int')
+    bodies = RigidBodies(members, gravity=(0.0, -9.81, 0.0),
+                         inertia=[np.diag([0.0, 0.02, 0.02])])
+    bodies.prescribe(0, lambda t: ((2.0 * t, 0.0, 0.0), (0.0, 0.0, 3.0)))
+    members.fx[:] = 5.0
+    dt = 1e-3
+    for n in range(100):
+        t = n * dt
+        bodies.kick(0.5 * dt, t + 0.5 * dt)
+        bodies.drift(dt)
+        bodies.sum_forces(t + dt)
+        bodies.kick(0.5 * dt, t + dt)
+    assert bodies.x[0, 0] == pytest.approx(0.1 ** 2, rel=1e-6)
+    assert bodies.omega[0, 2] == pytest.approx(3.0, rel=1e-12)
+    np.testing.assert_allclose(bodies.F_members[0], [10.0, 0.0, 0.0])
+    # Force that makes the motion: 2 m/s^2 on 2 kg, against gravity too.
+    np.testing.assert_allclose(bodies.F[0], [4.0, 0.0, 0.0], atol=1e-6)
+
+
+def test_neutral_body_in_still_water(run_example):
+    """Buoyancy within 2 %, drift after release at most 0.01 D in 1 s, and
+    a symmetric body that does not turn."""
+    app = run_example('body_in_still_water', 'BodyInStillWater')
+    e = read_results(app.output_dir)['errors']
+    assert e['buoyancy_rel'] < 0.02
+    assert e['drift_over_D'] <= 0.01
+    assert e['max_angle_rad'] < 1e-9
+
+
+# ----------------------------------------------------------------------------
+# Lean assembly
+FLUID_SCENE = dict(dim=2, fluids=['fluid'], walls=['wall'], rho0=1000.0,
+                   c0=20.0, h0=0.01, nu=1e-6, gravity=(0.0, -9.81, 0.0))
+
+
+def _rows(scheme):
+    eqs = scheme.get_equations()
+    return [(type(eq).__name__, eq.dest, tuple(eq.sources or ()))
+            for stage in eqs.groups for group in stage
+            for eq in group.equations]
+
+
+def test_immersed_body_is_a_boundary_of_the_fluid():
+    rows = _rows(SPHDEMScheme(rigid_bodies=['body'], **FLUID_SCENE))
+    assert ('ContinuityEquation', 'fluid', ('fluid', 'wall', 'body')) in rows
+    assert ('PressureGradient', 'fluid', ('fluid', 'wall', 'body')) in rows
+    assert ('LaminarViscosityGhost', 'fluid', ('wall', 'body')) in rows
+    assert ('AdamiWallState', 'body', ('fluid',)) in rows
+    assert ('FluidForceOnBody', 'body', ('fluid',)) in rows
+    # No DEM sphere contact or sphere-surface reaction without spheres.
+    assert not {'HertzSphereContact', 'HertzSurfaceReaction'} & \
+        {r[0] for r in rows}
+
+
+def test_fixed_bodies_are_walls_without_rigid_body_integration():
+    scheme = SPHDEMScheme(**{**FLUID_SCENE, 'walls': ['wall', 'obstacle']})
+    scheme.configure_solver(tf=1.0)
+    integrator = scheme.solver.integrator
+    assert type(integrator) is KickDriftKickIntegrator
+    assert 'FluidForceOnBody' not in {r[0] for r in _rows(scheme)}
+    moving = SPHDEMScheme(rigid_bodies=['body'], **FLUID_SCENE)
+    moving.configure_solver(tf=1.0)
+    assert isinstance(moving.solver.integrator, RigidBodyKDKIntegrator)
