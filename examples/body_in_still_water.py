@@ -13,18 +13,28 @@ neutrally buoyant body must stay put (drift of its centre after release,
 / D) and, being symmetric and torque-free, must not start turning (largest
 angle).
 
+With ``--ratio`` far from 1 the body rises to the surface or sinks to the
+bottom, where it meets the walls through DEM contact
+(:class:`sph_dem.body_contact.BodyContact`); ``--on-bottom`` starts it
+resting on the bottom. These are the extreme cases of docs/stability.md:
+the run must stay finite, no fluid particle may end up inside the body
+(``fluid_inside_body``, counted at every output) and the body must stay in
+the tank.
+
     python examples/body_in_still_water.py                  # neutral square
-    python examples/body_in_still_water.py --ratio 0.5 --shape disk
+    python examples/body_in_still_water.py --ratio 10 --shape disk
 """
 
 import numpy as np
 
-from sph_dem.analysis import BodyHistory
+from sph_dem.analysis import BodyHistory, load_output, output_files
 from sph_dem.analytic import hydrostatic_pressure
 from sph_dem.app import SPHDEMApplication
 from sph_dem.geometry import (block, box_walls, disk_mass_properties,
                               particle_array, solid_body)
-from sph_dem.scheme import SPHDEMScheme
+from sph_dem.body_contact import BodyContact
+from sph_dem.materials import Material
+from sph_dem.scheme import PlaneWall, SPHDEMScheme
 from sph_dem.validation import (Watchdog, require_choice,
                                 require_non_negative, require_positive)
 from sph_dem.walls import wall_layers
@@ -48,6 +58,9 @@ class BodyInStillWater(SPHDEMApplication):
                            help='Smoothing length over particle spacing.')
         group.add_argument('--settle', type=float, default=1.0,
                            help='Time the body is held still [s].')
+        group.add_argument('--on-bottom', action='store_true',
+                           dest='on_bottom', default=False,
+                           help='Start the body resting on the bottom.')
 
     def consume_user_options(self):
         o = self.options
@@ -65,14 +78,22 @@ class BodyInStillWater(SPHDEMApplication):
 
     def configure_scheme(self):
         o = self.options
-        self.scheme.configure_solver(tf=o.final_time or o.settle + 1.0,
-                                     pfreq=10**9)
+        tf = o.final_time or o.settle + 1.0
+        self.scheme.configure_solver(tf=tf, pfreq=10**9,
+                                     output_at_times=np.arange(0.1, tf, 0.1))
 
-    def inside(self, x, y):
-        cx = cy = 0.5 * DEPTH
+    def centre(self):
+        # On the bottom: resting a contact gap (one spacing) above it.
+        return 0.5 * WIDTH, (0.5 * SIDE + self.options.dx
+                             if self.options.on_bottom else 0.5 * DEPTH)
+
+    def inside(self, x, y, margin=0.0):
+        """In the body at its start, ``margin`` in from its surface."""
+        cx, cy = self.centre()
+        half = 0.5 * SIDE - margin
         if self.options.shape == 'square':
-            return (np.abs(x - cx) < 0.5 * SIDE) & (np.abs(y - cy) < 0.5 * SIDE)
-        return (x - cx) ** 2 + (y - cy) ** 2 < (0.5 * SIDE) ** 2
+            return (np.abs(x - cx) < half) & (np.abs(y - cy) < half)
+        return (x - cx) ** 2 + (y - cy) ** 2 < half ** 2
 
     def create_particles(self):
         o = self.options
@@ -87,9 +108,10 @@ class BodyInStillWater(SPHDEMApplication):
         wall = particle_array('wall', box_walls(
             dx, (0.0, 0.0), (WIDTH, 1.2 * DEPTH), layers, ('-x', '+x', '-y')),
             dx, RHO0, o.hdx)
-        lo, hi = 0.5 * (DEPTH - SIDE), 0.5 * (DEPTH + SIDE)
-        body_xy, mass = solid_body(self.inside, (lo, lo), (hi, hi), dx,
-                                   layers, o.ratio * RHO0, origin=(0.0, 0.0))
+        c = np.array(self.centre())
+        body_xy, mass = solid_body(self.inside, c - 0.5 * SIDE,
+                                   c + 0.5 * SIDE, dx, layers,
+                                   o.ratio * RHO0, origin=(0.0, 0.0))
         if o.shape == 'disk':
             mass = disk_mass_properties(mass.centre, 0.5 * SIDE,
                                         o.ratio * RHO0, 2)
@@ -97,13 +119,37 @@ class BodyInStillWater(SPHDEMApplication):
                               body_id=np.zeros(body_xy[0].size, int))
         self.scheme.setup_properties([fluid, wall, body])
         fluid.p[:] = K * (fluid.rho / RHO0 - 1.0)
-        self.bodies = self.scheme.make_rigid_bodies(body,
-                                                    mass_properties=[mass])
+        contact = BodyContact(
+            Material(1e9, 0.3, o.ratio * RHO0),
+            radius=[0.5 * SIDE] if o.shape == 'disk' else None,
+            planes=[PlaneWall((0, 0, 0), (0, 1, 0)),
+                    PlaneWall((0, 0, 0), (1, 0, 0)),
+                    PlaneWall((WIDTH, 0, 0), (-1, 0, 0))],
+            wall_material=Material(69e9, 0.3, 2700.0), restitution=0.5,
+            wall_restitution=0.5, point_radius=0.5 * dx, gap=dx)
+        self.bodies = self.scheme.make_rigid_bodies(
+            body, mass_properties=[mass], contact=contact)
         self.bodies.prescribe(0, lambda t: (
             (0, 0, 0), (0, 0, 0)) if t < o.settle else None)
         self.recorded_bodies = self.bodies
-        self.watchdog = Watchdog({'fluid': ((0.0, 0.0), (WIDTH, DEPTH * 2))})
+        self.watchdog = Watchdog({'fluid': ((0.0, 0.0), (WIDTH, DEPTH * 2)),
+                                  'bodies': ((0.0, 0.0), (WIDTH, DEPTH * 2))})
         return [fluid, wall, body, self.bodies.array]
+
+    def fluid_inside_body(self):
+        """Largest number, over the outputs, of fluid particles more than
+        half a spacing inside the body's surface (body frame)."""
+        worst = 0
+        c0 = np.array(self.centre() + (0.0,))
+        for fname in output_files(self.output_dir, self.fname):
+            arrays, _ = load_output(fname)
+            f, b = arrays['fluid'], arrays['bodies']
+            R = b.R[:9].reshape(3, 3)
+            rel = np.c_[f.x - b.x[0], f.y - b.y[0], f.z - b.z[0]] @ R
+            x = rel + c0
+            worst = max(worst, int(np.count_nonzero(
+                self.inside(x[:, 0], x[:, 1], 0.5 * self.options.dx))))
+        return worst
 
     def volume(self):
         return SIDE ** 2 if self.options.shape == 'square' else \
@@ -122,6 +168,7 @@ class BodyInStillWater(SPHDEMApplication):
             0.5 * (h['omega'][1:, 0, 2] + h['omega'][:-1, 0, 2]) *
             np.diff(t))])
         errors = {
+            'fluid_inside_body': self.fluid_inside_body(),
             'buoyancy_rel': abs(np.mean(fy[late]) / buoyancy - 1.0),
             'drift_over_D': float(np.max(np.linalg.norm(
                 x[free] - x[free][0], axis=1)) / SIDE),

@@ -20,6 +20,12 @@ Two kinds of shape:
   each a small sphere of radius ``point_radius`` (half the spacing), with
   the body's mass as :math:`m^*`; the torque follows from where they touch.
 
+A ``gap`` (one fluid spacing) is added to every contact distance: the
+contact engages while a layer of fluid particles still fits between the
+surfaces, so that no fluid particle is squeezed into a wall or a body
+(without it a body of ten times the water density landing on the bottom
+pushed fluid particles through the wall). Bodies then rest a gap apart.
+
 Contacts are frictionless: a tangential law for immersed bodies is not
 implemented yet.
 """
@@ -47,6 +53,9 @@ class BodyContact:
         Body-body and body-wall restitution, in (0, 1].
     point_radius : float
         Radius of a surface particle in wall contact (half the spacing).
+    gap : float
+        Separation of the surfaces at which contact begins [m], usually the
+        fluid spacing.
     v_max, steps_per_contact : float, int
         The time step is the Hertz contact time at impact speed ``v_max``
         of the stiffest pair over ``steps_per_contact``.
@@ -54,7 +63,7 @@ class BodyContact:
 
     def __init__(self, material, radius=None, planes=(), wall_material=None,
                  restitution=1.0, wall_restitution=1.0, point_radius=None,
-                 v_max=1.0, steps_per_contact=50):
+                 gap=0.0, v_max=1.0, steps_per_contact=50):
         if planes and wall_material is None:
             raise ValueError('BodyContact: wall_material is needed with '
                              'plane walls.')
@@ -69,6 +78,7 @@ class BodyContact:
         self.alpha = hertz_damping_coefficient(restitution)
         self.alpha_wall = hertz_damping_coefficient(wall_restitution)
         self.point_radius = point_radius
+        self.gap = gap
         self.v_max = v_max
         self.steps_per_contact = steps_per_contact
         self.max_overlap = 0.0
@@ -119,7 +129,7 @@ class BodyContact:
         e_star = effective_modulus(mat.E, mat.nu, mat.E, mat.nu)
         d = bodies.x[:, None, :] - bodies.x[None, :, :]
         dist = np.linalg.norm(d, axis=2)
-        reach = self.radius[:, None] + self.radius[None, :]
+        reach = self.radius[:, None] + self.radius[None, :] + self.gap
         i_s, j_s = np.nonzero(np.triu(dist < reach, 1))
         for i, j in zip(i_s, j_s):
             normal = d[i, j] / dist[i, j]      # from j to i
@@ -140,7 +150,7 @@ class BodyContact:
         e_star = effective_modulus(mat.E, mat.nu, wall.E, wall.nu)
         for plane in self.planes:
             p, nrm = np.asarray(plane.point), np.asarray(plane.normal)
-            overlap = self.radius - (bodies.x - p) @ nrm
+            overlap = self.radius + self.gap - (bodies.x - p) @ nrm
             for i in np.nonzero(overlap > 0.0)[0]:
                 fn = self._hertz(overlap[i], bodies.v[i] @ nrm, e_star,
                                  self.radius[i], bodies.M[i],
@@ -158,7 +168,7 @@ class BodyContact:
         rp = self.point_radius
         for plane in self.planes:
             p, nrm = np.asarray(plane.point), np.asarray(plane.normal)
-            overlap = rp - (xm - p) @ nrm
+            overlap = rp + self.gap - (xm - p) @ nrm
             for k in np.nonzero(overlap > 0.0)[0]:
                 b = bodies.bid[k]
                 fn = self._hertz(overlap[k], vm[k] @ nrm, e_star, rp,

@@ -190,3 +190,39 @@ def test_fixed_bodies_are_walls_without_rigid_body_integration():
     moving = SPHDEMScheme(rigid_bodies=['body'], **FLUID_SCENE)
     moving.configure_solver(tf=1.0)
     assert isinstance(moving.solver.integrator, RigidBodyKDKIntegrator)
+
+
+def _disk_bodies(centres, velocities, mass=2.0):
+    members = get_particle_array(
+        name='disks', x=np.array([c[0] for c in centres], float),
+        y=np.array([c[1] for c in centres], float), m=np.full(2, mass),
+        h=np.ones(2), u=np.array([v[0] for v in velocities], float),
+        v=np.array([v[1] for v in velocities], float))
+    for prop in ('fx', 'fy', 'fz'):
+        members.add_property(prop)
+    members.add_property('body_id', type='int')
+    members.body_id[:] = [0, 1]
+    return RigidBodies(members, inertia=[np.eye(3)] * 2)
+
+
+def test_body_contact_is_hertz_with_damping():
+    from sph_dem.body_contact import BodyContact
+    from sph_dem.materials import Material, hertz_damping_coefficient
+    from sph_dem.scheme import PlaneWall
+    glass = Material(5e9, 0.25, 2500.0)
+    bodies = _disk_bodies([(0.0, 0.2), (0.0195, 0.2)], [(0.1, 0), (-0.1, 0)])
+    contact = BodyContact(glass, radius=[0.01, 0.01], restitution=0.6,
+                          planes=[PlaneWall((0, 0.0, 0), (0, 1, 0))],
+                          wall_material=glass)
+    F, T = contact.forces(bodies)
+    e_star = 1.0 / (2 * (1 - 0.25 ** 2) / 5e9)
+    kn = 4.0 / 3.0 * e_star * np.sqrt(0.005)
+    delta = 0.0005
+    gamma = hertz_damping_coefficient(0.6) * np.sqrt(1.0 * kn)
+    fn = kn * delta ** 1.5 + gamma * delta ** 0.25 * 0.2
+    np.testing.assert_allclose(F[1], [fn, 0, 0], rtol=1e-12)
+    np.testing.assert_allclose(F[0], -F[1], rtol=1e-12)
+    assert np.all(T == 0.0)
+    assert contact.max_overlap == pytest.approx(0.05)
+    # Far from the floor: no wall force.
+    assert F[0, 1] == 0.0
