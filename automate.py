@@ -489,9 +489,117 @@ class CylinderWaterEntry(PySPHProblem):
                           self.resolutions.index(n)]
 
 
+class ExampleRuns(PySPHProblem):
+    """Runs of one example with the given options; copies each run's
+    figures into the problem's output directory and tabulates the named
+    errors of every run."""
+    name = None
+    script = None
+    runs = {}
+    figures = ()
+
+    def get_name(self):
+        return self.name
+
+    def setup(self):
+        self.cases = [Simulation(self.input_path(case), PY + self.script,
+                                 job_info=JOB, **opts)
+                      for case, opts in self.runs.items()]
+
+    def run(self):
+        import shutil
+        self.make_output_dir()
+        rows, keys = [], []
+        for case in self.cases:
+            res = results(case)
+            keys += [k for k in res['errors'] if k not in keys]
+            rows.append((os.path.basename(case.root), res))
+            for fig in self.figures:
+                src = case.input_path(fig)
+                if os.path.exists(src):
+                    shutil.copy(src, self.output_path(
+                        '%s_%s' % (os.path.basename(case.root), fig)))
+        table = [[name, res['status'], res['n_particles'], res['n_steps'],
+                  '%.0f' % res['run_time_s']] +
+                 ['%.4g' % res['errors'][k] if res['errors'].get(k) is not
+                  None else '' for k in keys] for name, res in rows]
+        write_table(self.output_path('table.md'),
+                    ['case', 'status', 'particles', 'steps', 'run time [s]'] +
+                    keys, table)
+
+
+class SettlingCylinder(ExampleRuns):
+    """One cylinder settling in a closed channel, against Glowinski's FEM."""
+    name = 'settling_cylinder'
+    script = 'settling_cylinder.py'
+    runs = {'d_dx_10': dict(d_dx=10), 'd_dx_16': dict(d_dx=16)}
+    figures = ('velocity.png',)
+
+
+class TwoParticlesSettling(ExampleRuns):
+    """Drafting, kissing and tumbling of two disks (Hashemi et al. 2012)."""
+    name = 'two_particles_settling'
+    script = 'two_particles_settling.py'
+    runs = {'d_dx_10': dict(d_dx=10)}
+    figures = ('velocities.png',)
+
+
+class WedgeEntry(ExampleRuns):
+    """Wedge water entry: free fall against experiment, BEM and SPH; forced
+    at constant speed against Wagner and von Karman."""
+    name = 'wedge_entry'
+    script = 'wedge_entry.py'
+    runs = {'free_dx_10mm': dict(mode='free', dx=0.01),
+            'forced_dx_10mm': dict(mode='forced', dx=0.01),
+            'free_dx_5mm': dict(mode='free', dx=0.005)}
+    figures = ('wedge_free.png', 'wedge_forced.png')
+
+
+class FloatingBody(ExampleRuns):
+    """A light box floating to its Archimedes draft."""
+    name = 'floating_body'
+    script = 'floating_body.py'
+    runs = {'b_dx_10': dict(b_dx=10), 'b_dx_20': dict(b_dx=20)}
+    figures = ('draft.png',)
+
+
+class CubeWaterEntry3D(ExampleRuns):
+    """Wu et al. (2014): a cube falling into a water tank, 3D."""
+    name = 'cube_water_entry_3d'
+    script = 'cube_water_entry_3d.py'
+    runs = {'side_dx_6': dict(side_dx=6)}
+    figures = ('height.png',)
+
+
+class CoupledExtremeCases(ExampleRuns):
+    """Bodies of density ratio 0.1 to 10 in still water, and a body resting
+    on the bottom: stable, no fluid inside a body, nothing leaving the
+    tank (docs/stability.md)."""
+    name = 'coupled_extreme_cases'
+    script = 'body_in_still_water.py'
+    runs = {'%s_ratio_%g%s' % (shape, r, '_on_bottom' if bottom else ''):
+            dict(ratio=r, shape=shape, settle=0.0, tf=1.0,
+                 **({'on_bottom': None} if bottom else {}))
+            for shape in ('square', 'disk')
+            for r, bottom in ((0.1, False), (10.0, False), (2.0, True))}
+
+
+
+class FastWaterEntry(ExampleRuns):
+    """Cylinder entry at 2 and 3 times the benchmark speed, D/dx = 20
+    (docs/stability.md): stable, no fluid inside the cylinder."""
+    name = 'fast_water_entry'
+    script = 'cylinder_water_entry.py'
+    runs = {'rho_%d_speed_%dx' % (rho, k): dict(density=rho, speed=k * 2.955)
+            for rho in (500, 1000) for k in (2, 3)}
+    figures = ('penetration.png',)
+
+
 PROBLEMS = [PoiseuilleProfile, PoiseuilleErrorVsRunTime, HydrostaticPressure,
             HydrostaticErrorVsRunTime, ChungOoiImpact, KharazObliqueImpact,
-            DEMStability, CylinderWaterEntry]
+            DEMStability, CylinderWaterEntry, SettlingCylinder,
+            TwoParticlesSettling, WedgeEntry, FloatingBody, CubeWaterEntry3D,
+            CoupledExtremeCases, FastWaterEntry]
 
 if __name__ == '__main__':
     automator = Automator(simulation_dir='outputs',

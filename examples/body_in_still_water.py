@@ -27,11 +27,10 @@ the tank.
 
 import numpy as np
 
-from sph_dem.analysis import BodyHistory, load_output, output_files
-from sph_dem.analytic import hydrostatic_pressure
+from sph_dem.analysis import BodyHistory, fluid_inside_body
 from sph_dem.app import SPHDEMApplication
-from sph_dem.geometry import (block, box_walls, disk_mass_properties,
-                              particle_array, solid_body)
+from sph_dem.geometry import (disk_mass_properties, particle_array,
+                              solid_body, still_water_tank)
 from sph_dem.body_contact import BodyContact
 from sph_dem.materials import Material
 from sph_dem.scheme import PlaneWall, SPHDEMScheme
@@ -42,6 +41,10 @@ from sph_dem.walls import wall_layers
 RHO0, G = 1000.0, 9.81
 WIDTH = DEPTH = 0.5
 SIDE = 0.1
+# Contact gap between body and walls, in spacings: with one, a body of ten
+# times the water density landing on the bottom pushed two fluid particles
+# half a spacing into the wall; with two the film holds.
+GAP = 2
 
 
 class BodyInStillWater(SPHDEMApplication):
@@ -83,8 +86,8 @@ class BodyInStillWater(SPHDEMApplication):
                                      output_at_times=np.arange(0.1, tf, 0.1))
 
     def centre(self):
-        # On the bottom: resting a contact gap (one spacing) above it.
-        return 0.5 * WIDTH, (0.5 * SIDE + self.options.dx
+        # On the bottom: resting a contact gap above it.
+        return 0.5 * WIDTH, (0.5 * SIDE + GAP * self.options.dx
                              if self.options.on_bottom else 0.5 * DEPTH)
 
     def inside(self, x, y, margin=0.0):
@@ -98,16 +101,9 @@ class BodyInStillWater(SPHDEMApplication):
     def create_particles(self):
         o = self.options
         dx, layers = o.dx, wall_layers(self.scheme.get_kernel(), o.hdx)
-        fluid_xy = block(dx, (0.0, 0.0), (WIDTH, DEPTH))
-        wet = ~self.inside(*fluid_xy)
-        fluid_xy = [c[wet] for c in fluid_xy]
-        K = RHO0 * self.scheme.c0 ** 2
-        rho = RHO0 * (1 + hydrostatic_pressure(fluid_xy[1], RHO0, G, DEPTH) /
-                      K)
-        fluid = particle_array('fluid', fluid_xy, dx, rho, o.hdx)
-        wall = particle_array('wall', box_walls(
-            dx, (0.0, 0.0), (WIDTH, 1.2 * DEPTH), layers, ('-x', '+x', '-y')),
-            dx, RHO0, o.hdx)
+        fluid, wall = still_water_tank(dx, WIDTH, DEPTH, 1.2 * DEPTH, o.hdx,
+                                       layers, RHO0, self.scheme.c0, G,
+                                       exclude=self.inside)
         c = np.array(self.centre())
         body_xy, mass = solid_body(self.inside, c - 0.5 * SIDE,
                                    c + 0.5 * SIDE, dx, layers,
@@ -118,7 +114,6 @@ class BodyInStillWater(SPHDEMApplication):
         body = particle_array('body', body_xy, dx, RHO0, o.hdx,
                               body_id=np.zeros(body_xy[0].size, int))
         self.scheme.setup_properties([fluid, wall, body])
-        fluid.p[:] = K * (fluid.rho / RHO0 - 1.0)
         contact = BodyContact(
             Material(1e9, 0.3, o.ratio * RHO0),
             radius=[0.5 * SIDE] if o.shape == 'disk' else None,
@@ -126,30 +121,19 @@ class BodyInStillWater(SPHDEMApplication):
                     PlaneWall((0, 0, 0), (1, 0, 0)),
                     PlaneWall((WIDTH, 0, 0), (-1, 0, 0))],
             wall_material=Material(69e9, 0.3, 2700.0), restitution=0.5,
-            wall_restitution=0.5, point_radius=0.5 * dx, gap=dx)
+            wall_restitution=0.5, point_radius=0.5 * dx, gap=GAP * dx)
         self.bodies = self.scheme.make_rigid_bodies(
             body, mass_properties=[mass], contact=contact)
         self.bodies.prescribe(0, lambda t: (
             (0, 0, 0), (0, 0, 0)) if t < o.settle else None)
         self.recorded_bodies = self.bodies
-        self.watchdog = Watchdog({'fluid': ((0.0, 0.0), (WIDTH, DEPTH * 2)),
-                                  'bodies': ((0.0, 0.0), (WIDTH, DEPTH * 2))})
+        # A fluid particle more than half a spacing into a wall has escaped
+        # (a jet from under a landing body grazes the wall by 1 % of dx).
+        pad = 0.5 * dx
+        self.watchdog = Watchdog({
+            'fluid': ((-pad, -pad), (WIDTH + pad, DEPTH * 2)),
+            'bodies': ((0.0, 0.0), (WIDTH, DEPTH * 2))})
         return [fluid, wall, body, self.bodies.array]
-
-    def fluid_inside_body(self):
-        """Largest number, over the outputs, of fluid particles more than
-        half a spacing inside the body's surface (body frame)."""
-        worst = 0
-        c0 = np.array(self.centre() + (0.0,))
-        for fname in output_files(self.output_dir, self.fname):
-            arrays, _ = load_output(fname)
-            f, b = arrays['fluid'], arrays['bodies']
-            R = b.R[:9].reshape(3, 3)
-            rel = np.c_[f.x - b.x[0], f.y - b.y[0], f.z - b.z[0]] @ R
-            x = rel + c0
-            worst = max(worst, int(np.count_nonzero(
-                self.inside(x[:, 0], x[:, 1], 0.5 * self.options.dx))))
-        return worst
 
     def volume(self):
         return SIDE ** 2 if self.options.shape == 'square' else \
@@ -168,7 +152,10 @@ class BodyInStillWater(SPHDEMApplication):
             0.5 * (h['omega'][1:, 0, 2] + h['omega'][:-1, 0, 2]) *
             np.diff(t))])
         errors = {
-            'fluid_inside_body': self.fluid_inside_body(),
+            'fluid_inside_body': fluid_inside_body(
+                self.output_dir, self.fname,
+                lambda x, y, z: self.inside(x, y, 0.5 * self.options.dx),
+                self.centre() + (0.0,)),
             'buoyancy_rel': abs(np.mean(fy[late]) / buoyancy - 1.0),
             'drift_over_D': float(np.max(np.linalg.norm(
                 x[free] - x[free][0], axis=1)) / SIDE),

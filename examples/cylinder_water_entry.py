@@ -17,6 +17,10 @@ of the six density-1000 experimental points lie deeper than free fall
 would take the cylinder (digitising errors); they are left out of the
 error and listed in ``results.json``.
 
+``--speed`` enters faster (the extreme cases; the errors against the
+references then mean nothing). ``fluid_inside_body`` counts, over the
+outputs, the fluid particles more than half a spacing inside the cylinder.
+
     python examples/cylinder_water_entry.py                 # D/dx = 20, 500
     python examples/cylinder_water_entry.py --d-dx 50 --density 1000
 """
@@ -25,10 +29,11 @@ import os
 
 import numpy as np
 
-from sph_dem.analysis import BodyHistory, read_csv, refdata_dir, rms
+from sph_dem.analysis import (BodyHistory, fluid_inside_body, read_csv,
+                              refdata_dir, rms)
 from sph_dem.app import SPHDEMApplication
-from sph_dem.geometry import (block, box_walls, disk_mass_properties,
-                              particle_array, solid_body)
+from sph_dem.geometry import (disk_mass_properties, particle_array,
+                              solid_body, still_water_tank)
 from sph_dem.scheme import SPHDEMScheme
 from sph_dem.validation import Watchdog, require_choice, require_positive
 from sph_dem.walls import wall_layers
@@ -75,6 +80,9 @@ class CylinderWaterEntry(SPHDEMApplication):
         group.add_argument('--c0-factor', type=float, default=10.0,
                            dest='c0_factor',
                            help='Sound speed over the entry speed.')
+        group.add_argument('--speed', type=float, default=V0,
+                           help='Entry speed [m/s] (2.955 in the experiment; '
+                           'faster for the extreme cases).')
 
     def consume_user_options(self):
         o = self.options
@@ -82,9 +90,10 @@ class CylinderWaterEntry(SPHDEMApplication):
         require_choice('--density', o.density, (500, 1000))
         require_positive('--hdx', o.hdx)
         require_positive('--c0-factor', o.c0_factor)
+        require_positive('--speed', o.speed)
         self.dx = D / o.d_dx
-        c0 = o.c0_factor * V0
-        self.scheme.configure(c0=c0, h0=o.hdx * self.dx, u_max=V0,
+        c0 = o.c0_factor * o.speed
+        self.scheme.configure(c0=c0, h0=o.hdx * self.dx, u_max=o.speed,
                               gravity=(0.0, -G, 0.0))
 
     def create_scheme(self):
@@ -99,17 +108,12 @@ class CylinderWaterEntry(SPHDEMApplication):
 
     def create_tank(self):
         """Still water (hydrostatic) and the tank's walls."""
-        o, dx = self.options, self.dx
-        layers = wall_layers(self.scheme.get_kernel(), o.hdx)
-        fluid = particle_array('fluid', block(dx, (0, 0), (WIDTH, DEPTH)),
-                               dx, RHO0, o.hdx)
-        wall = particle_array('wall', box_walls(
-            dx, (0, 0), (WIDTH, DEPTH + D), layers, ('-x', '+x', '-y')),
-            dx, RHO0, o.hdx)
+        o = self.options
+        fluid, wall = still_water_tank(
+            self.dx, WIDTH, DEPTH, DEPTH + D, o.hdx,
+            wall_layers(self.scheme.get_kernel(), o.hdx), RHO0,
+            self.scheme.c0, G)
         self.scheme.setup_properties([fluid, wall])
-        K = RHO0 * self.scheme.c0 ** 2
-        fluid.rho[:] = RHO0 * (1 + RHO0 * G * (DEPTH - fluid.y) / K)
-        fluid.p[:] = K * (fluid.rho / RHO0 - 1.0)
         return fluid, wall
 
     def create_particles(self):
@@ -125,12 +129,12 @@ class CylinderWaterEntry(SPHDEMApplication):
         cylinder = particle_array('cylinder', xy, dx, RHO0, o.hdx,
                                   body_id=np.zeros(xy[0].size, int))
         self.scheme.setup_properties([cylinder])
-        cylinder.v[:] = -V0
+        cylinder.v[:] = -o.speed
         mass = disk_mass_properties(centre, 0.5 * D, o.density, 2)
         self.bodies = self.scheme.make_rigid_bodies(cylinder,
                                                     mass_properties=[mass])
         self.recorded_bodies = self.bodies
-        pad = (layers + 1) * dx
+        pad = 0.5 * dx      # more than half a spacing into a wall: escaped
         self.watchdog = Watchdog({
             'fluid': ((-pad, -pad), (WIDTH + pad, DEPTH + 20 * D)),
             'bodies': ((0.0, 0.0), (WIDTH, DEPTH + D))})
@@ -147,7 +151,12 @@ class CylinderWaterEntry(SPHDEMApplication):
         used = physical & (x_exp <= tau[-1] + 1e-9)
         x_bem, y_bem = reference('BEM', o.density)
         bem = x_bem <= tau[-1]
+        c0 = (0.5 * WIDTH, DEPTH + 0.5 * D, 0.0)
         errors = {
+            'fluid_inside_body': fluid_inside_body(
+                self.output_dir, self.fname, lambda x, y, z: (
+                    x - c0[0]) ** 2 + (y - c0[1]) ** 2 < (0.5 * (D - self.dx))
+                ** 2, c0),
             'rms_experiment_over_D': rms(np.interp(x_exp[used], tau, depth) -
                                          y_exp[used]),
             'rms_bem_over_D': rms(np.interp(x_bem[bem], tau, depth) -

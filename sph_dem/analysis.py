@@ -135,3 +135,23 @@ def read_csv(path):
     """The two columns (x, y) of a reference CSV file (no header)."""
     data = np.loadtxt(path, delimiter=',', ndmin=2)
     return data[:, 0], data[:, 1]
+
+
+def fluid_inside_body(output_dir, fname, inside, centre, body=0,
+                      fluid='fluid', bodies='bodies'):
+    """Largest number, over the output files, of fluid particles inside
+    rigid body number ``body``: ``inside(x, y, z)`` tests a point in the
+    body's initial placement (centre of mass ``centre``); each output's fluid
+    is moved into that placement with the body's position and rotation
+    matrix ``R``. Shrink ``inside`` by half a spacing: fluid particles sit
+    that far from a wall."""
+    worst = 0
+    centre = np.asarray(centre, float)
+    for path in output_files(output_dir, fname):
+        arrays, _ = load_output(path)
+        f, b = arrays[fluid], arrays[bodies]
+        R = b.R[9 * body:9 * body + 9].reshape(3, 3)
+        rel = np.c_[f.x - b.x[body], f.y - b.y[body], f.z - b.z[body]] @ R
+        x = rel + centre
+        worst = max(worst, int(np.count_nonzero(inside(*x.T))))
+    return worst

@@ -185,3 +185,33 @@ def disk_mass_properties(centre, radius, rho, dim):
     c = np.zeros(3)
     c[:dim] = centre[:dim]
     return MassProperties(mass, tuple(c), inertia)
+
+
+def still_water_tank(dx, width, depth, tank_height, hdx, layers, rho0, c0,
+                     g, exclude=None):
+    """Water at rest in an open tank, y up: a fluid block ``width`` by
+    ``depth`` (2D), or ``width = (lx, lz)`` in plan by ``depth`` (3D), with
+    the hydrostatic density of the linear equation of state,
+    ``rho0 (1 + rho0 g (depth - y) / K)``, and its pressure, and Adami walls
+    ``tank_height`` high on the sides and bottom. Fluid points for which
+    ``exclude(*coords)`` is true (a body) are left out. Returns ``(fluid,
+    wall)``; the scheme's ``setup_properties`` must still be called on
+    them."""
+    plan = tuple(np.atleast_1d(width).astype(float))
+    dim = len(plan) + 1
+    hi = (plan[0], depth) + plan[1:]
+    top = (plan[0], tank_height) + plan[1:]
+    lo = (0.0,) * dim
+    xy = block(dx, lo, hi)
+    if exclude is not None:
+        wet = ~exclude(*xy)
+        xy = [c[wet] for c in xy]
+    K = rho0 * c0 * c0
+    p = rho0 * g * (depth - xy[1])
+    fluid = particle_array('fluid', xy, dx, rho0 * (1.0 + p / K), hdx)
+    fluid.add_property('p')
+    fluid.p[:] = p
+    faces = ('-x', '+x', '-y') + (('-z', '+z') if dim == 3 else ())
+    wall = particle_array('wall', box_walls(dx, lo, top, layers, faces), dx,
+                          rho0, hdx)
+    return fluid, wall

@@ -469,7 +469,7 @@ class SPHDEMScheme(Scheme):
 
     def make_rigid_bodies(self, members, name='bodies', inertia=None,
                           omega=None, max_angle=0.02, mass_properties=None,
-                          contact=None):
+                          contact=None, gravity=None):
         """The :class:`RigidBodies` of a member array (after
         :meth:`setup_properties`), stepped by the integrator; add its
         ``array`` to the particles for output. Lowers the time step so that
@@ -478,7 +478,9 @@ class SPHDEMScheme(Scheme):
 
         Immersed bodies (a scheme with fluid) need ``mass_properties``
         (:func:`sph_dem.geometry.solid_body`): their members are dummy
-        particles whose ``m`` is the fluid's."""
+        particles whose ``m`` is the fluid's. ``gravity`` overrides the
+        scheme's for the bodies (e.g. reduced by buoyancy in a fluid
+        without gravity)."""
         if members.name not in self.rigid_bodies:
             raise ValueError('make_rigid_bodies: %r is not among the '
                              'scheme\'s rigid_bodies %s'
@@ -489,7 +491,8 @@ class SPHDEMScheme(Scheme):
                              'solid_body); their members carry fluid mass.')
         bodies = RigidBodies(members, name=name, inertia=inertia,
                              omega=omega, mass_properties=mass_properties,
-                             gravity=self.gravity, contact=contact)
+                             gravity=self.gravity if gravity is None
+                             else gravity, contact=contact)
         self.bodies.append(bodies)
         if self.solver is not None:
             dt = bodies.time_step(max_angle)

@@ -1,0 +1,161 @@
+"""A solid cube falling into a water tank, in 3D (Wu et al. 2014).
+
+Cube side 20 mm, density 2120; tank 150 mm x 140 mm in plan with 130 mm of
+water (the README's sources give 130 or 131 mm; 130 mm fits the lattice);
+the cube starts at rest with its centre on the free surface, sinks and
+lands on the bottom, which it meets through DEM contact of its surface
+particles (:class:`sph_dem.body_contact.BodyContact`, with a contact gap of
+two spacings that keeps a film of fluid particles under it, so it rests
+with its centre at 10 mm + 2 dx).
+
+Compared with the experiment of Wu et al. (2014) (and Qiu et al.'s
+re-digitisation): the height of the cube's centre above the bottom against
+time; named errors: the RMS difference and the final resting height less
+the experiment's last point.
+
+    python examples/cube_water_entry_3d.py --openmp       # dx = 10/3 mm
+"""
+
+import os
+
+import numpy as np
+
+from sph_dem.analysis import BodyHistory, read_csv, refdata_dir, rms
+from sph_dem.app import SPHDEMApplication
+from sph_dem.body_contact import BodyContact
+from sph_dem.geometry import particle_array, solid_body, still_water_tank
+from sph_dem.materials import Material
+from sph_dem.scheme import PlaneWall, SPHDEMScheme
+from sph_dem.validation import Watchdog, require_positive
+from sph_dem.walls import wall_layers
+
+RHO0, G, NU = 1000.0, 9.81, 1e-6
+SIDE, RHO_B = 0.02, 2120.0
+LX, LZ, DEPTH = 0.15, 0.14, 0.13
+GAP = 2
+REFS = {'Wu et al. 2014': 'wu_2014_falling_solid_y_position_exp_data.csv',
+        'Qiu et al. 2017': 'qiu_2017_falling_solid_in_water_vertical_'
+                           'displacement_experimental.csv'}
+
+
+def reference(name):
+    t, y = read_csv(os.path.join(refdata_dir('wu_2014_cube'), REFS[name]))
+    order = np.argsort(t)
+    return t[order], y[order]
+
+
+class CubeWaterEntry3D(SPHDEMApplication):
+    case = 'cube_water_entry_3d'
+
+    def add_user_options(self, group):
+        group.add_argument('--side-dx', type=int, default=6, dest='side_dx',
+                           help='Resolution: cube side / dx (an even number '
+                           'that divides the tank: 6, 12).')
+        group.add_argument('--hdx', type=float, default=1.2,
+                           help='Smoothing length over particle spacing.')
+
+    def consume_user_options(self):
+        o = self.options
+        require_positive('--side-dx', o.side_dx)
+        if o.side_dx % 2:
+            raise ValueError('--side-dx must be even (the cube starts '
+                             'centred on the free surface), got %d.'
+                             % o.side_dx)
+        self.dx = SIDE / o.side_dx
+        self.scheme.configure(c0=10 * np.sqrt(G * DEPTH),
+                              h0=o.hdx * self.dx, gravity=(0.0, -G, 0.0))
+
+    def create_scheme(self):
+        return SPHDEMScheme(dim=3, fluids=['fluid'], walls=['wall'],
+                            rigid_bodies=['cube'], rho0=RHO0, c0=1.0,
+                            h0=1.0, nu=NU, alpha=0.0)
+
+    def configure_scheme(self):
+        tf = self.options.final_time or 0.45
+        self.scheme.configure_solver(tf=tf, pfreq=10**9,
+                                     output_at_times=np.linspace(0, tf, 10))
+
+    def create_particles(self):
+        o, dx = self.options, self.dx
+        layers = wall_layers(self.scheme.get_kernel(), o.hdx)
+        c = np.array([0.5 * LX, DEPTH, 0.5 * LZ])
+
+        def inside(x, y, z):
+            return ((np.abs(x - c[0]) < 0.5 * SIDE) &
+                    (np.abs(y - c[1]) < 0.5 * SIDE) &
+                    (np.abs(z - c[2]) < 0.5 * SIDE))
+        fluid, wall = self.tank(dx, layers, inside)
+        xyz, mass = solid_body(inside, c - 0.5 * SIDE, c + 0.5 * SIDE, dx,
+                               layers, RHO_B, origin=(0.0, 0.0, 0.0))
+        cube = particle_array('cube', xyz, dx, RHO0, o.hdx,
+                              body_id=np.zeros(xyz[0].size, int))
+        self.scheme.setup_properties([fluid, wall, cube])
+        planes = [PlaneWall((0, 0, 0), (0, 1, 0)),
+                  PlaneWall((0, 0, 0), (1, 0, 0)),
+                  PlaneWall((LX, 0, 0), (-1, 0, 0)),
+                  PlaneWall((0, 0, 0), (0, 0, 1)),
+                  PlaneWall((0, 0, LZ), (0, 0, -1))]
+        contact = BodyContact(
+            Material(1e8, 0.3, RHO_B), planes=planes,
+            wall_material=Material(3e9, 0.35, 1200.0), restitution=0.3,
+            wall_restitution=0.3, point_radius=0.5 * dx, gap=GAP * dx)
+        self.bodies = self.scheme.make_rigid_bodies(
+            cube, mass_properties=[mass], contact=contact)
+        self.recorded_bodies = self.bodies
+        pad = 0.5 * dx
+        self.watchdog = Watchdog({
+            'fluid': ((-pad, -pad, -pad), (LX + pad, 3 * DEPTH, LZ + pad)),
+            'bodies': ((0, 0, 0), (LX, DEPTH + SIDE, LZ))})
+        return [fluid, wall, cube, self.bodies.array]
+
+    def tank(self, dx, layers, inside):
+        """Still water 150 x 140 mm in plan (x, z), y up."""
+        fluid, wall = still_water_tank(dx, (LX, LZ), DEPTH, DEPTH + SIDE,
+                                       self.options.hdx, layers, RHO0,
+                                       self.scheme.c0, G, exclude=inside)
+        return fluid, wall
+
+    def post_process(self, info_fname):
+        self.read_info(info_fname)
+        h = BodyHistory.load(self.body_history_file)
+        t, y = h['t'], h['x'][:, 0, 1]
+        errors = {}
+        for name in REFS:
+            tr, yr = reference(name)
+            use = (tr >= 0) & (tr <= t[-1])
+            key = name.split()[0].lower()
+            errors['rms_%s_m' % key] = rms(np.interp(tr[use], t, y) -
+                                           yr[use])
+        tr, yr = reference('Wu et al. 2014')
+        errors['final_height_minus_experiment_m'] = float(y[-1] - yr[-1])
+        curves = {'height': {'t': t, 'y': y},
+                  'tilt': {'t': t, 'omega': np.linalg.norm(
+                      h['omega'][:, 0], axis=1)}}
+        out = self.save_results(errors, curves, dx=self.dx,
+                                resting_centre_expected=0.5 * SIDE +
+                                GAP * self.dx)
+        self._plot(t, y)
+        print('Cube water entry 3D (side/dx = %d):' % self.options.side_dx,
+              {k: '%.4g' % v for k, v in errors.items()})
+        return out
+
+    def _plot(self, t, y):
+        import matplotlib
+        matplotlib.use('Agg')
+        import matplotlib.pyplot as plt
+        fig, ax = plt.subplots(figsize=(5, 4))
+        for name, style in zip(REFS, ('ko', 'bs')):
+            ax.plot(*reference(name), style, ms=4, mfc='none', label=name)
+        ax.plot(t, y, 'r-', label='sph_dem, side/dx = %d'
+                % self.options.side_dx)
+        ax.set_xlabel('t [s]')
+        ax.set_ylabel('height of the cube centre [m]')
+        ax.legend(fontsize=8)
+        fig.tight_layout()
+        fig.savefig(os.path.join(self.output_dir, 'height.png'), dpi=150)
+        plt.close(fig)
+
+
+if __name__ == '__main__':
+    app = CubeWaterEntry3D()
+    app.run()

@@ -1,0 +1,167 @@
+"""Drafting, kissing and tumbling of two disks settling in a channel (2D).
+
+Hashemi et al. (2012) / Glowinski et al. (2001): a closed channel 2 cm x
+8 cm of fluid (rho_f = 1000, nu = 1e-6) holds two disks of diameter 0.2 cm
+and density 1010, one above the other, centres at (0.999 cm, 7.2 cm) and
+(1 cm, 6.8 cm) (the 10 um offset of the upper one breaks the symmetry, as
+in Glowinski et al.), released at rest. The upper disk drafts in the wake
+of the lower, catches it (kissing: their contact goes through the DEM model
+with a contact gap of one spacing) and they tumble apart.
+
+As in ``settling_cylinder.py`` the fluid has no gravity and the disks feel
+their weight less their buoyancy. Compared with the vertical velocities of
+both disks from Hashemi et al. (2012) and Ng et al. (2021): RMS errors
+relative to the largest reference speed.
+
+    python examples/two_particles_settling.py              # D/dx = 10, 1 s
+"""
+
+import os
+
+import numpy as np
+
+from sph_dem.analysis import BodyHistory, read_csv, refdata_dir, rms
+from sph_dem.app import SPHDEMApplication
+from sph_dem.body_contact import BodyContact
+from sph_dem.geometry import (block, box_walls, disk_mass_properties,
+                              particle_array, solid_body)
+from sph_dem.materials import Material
+from sph_dem.scheme import PlaneWall, SPHDEMScheme
+from sph_dem.validation import Watchdog, require_positive
+from sph_dem.walls import wall_layers
+
+RHO_F, RHO_B, NU, G = 1000.0, 1010.0, 1e-6, 9.81
+WIDTH, HEIGHT, D = 0.02, 0.08, 0.002
+CENTRES = ((0.00999, 0.072), (0.01, 0.068))
+U_REF = 0.05
+PREFIX = 'hashemi_2012_dkt_'
+
+
+def reference(source, particle):
+    """(t, v) of the vertical velocity of disk 1 (upper) or 2 (lower)."""
+    t, v = read_csv(os.path.join(refdata_dir('dkt_two_particles'),
+                                 '%s%s_p%d_velocity_vs_t.csv'
+                                 % (PREFIX, source, particle)))
+    order = np.argsort(t)
+    return t[order], v[order]
+
+
+class TwoParticlesSettling(SPHDEMApplication):
+    case = 'two_particles_settling'
+
+    def add_user_options(self, group):
+        group.add_argument('--d-dx', type=float, default=10.0, dest='d_dx',
+                           help='Resolution D / dx.')
+        group.add_argument('--hdx', type=float, default=1.2,
+                           help='Smoothing length over particle spacing.')
+
+    def consume_user_options(self):
+        o = self.options
+        require_positive('--d-dx', o.d_dx, 'Use e.g. 10 or 16.')
+        require_positive('--hdx', o.hdx)
+        self.dx = D / o.d_dx
+        self.scheme.configure(h0=o.hdx * self.dx)
+
+    def create_scheme(self):
+        return SPHDEMScheme(dim=2, fluids=['fluid'], walls=['wall'],
+                            rigid_bodies=['disks'], rho0=RHO_F,
+                            c0=10 * U_REF, h0=1.0, nu=NU, u_max=U_REF)
+
+    def configure_scheme(self):
+        tf = self.options.final_time or 1.0
+        self.scheme.configure_solver(tf=tf, pfreq=10**9,
+                                     output_at_times=np.linspace(0, tf, 11))
+
+    def create_particles(self):
+        o, dx = self.options, self.dx
+        layers = wall_layers(self.scheme.get_kernel(), o.hdx)
+
+        def inside(x, y, k=None):
+            which = range(2) if k is None else [k]
+            return np.any([(x - CENTRES[i][0]) ** 2 + (y - CENTRES[i][1]) ** 2
+                           < 0.25 * D * D for i in which], axis=0)
+        xy = block(dx, (0, 0), (WIDTH, HEIGHT))
+        wet = ~inside(*xy)
+        fluid = particle_array('fluid', [c[wet] for c in xy], dx, RHO_F,
+                               o.hdx)
+        wall = particle_array('wall', box_walls(
+            dx, (0, 0), (WIDTH, HEIGHT), layers, ('-x', '+x', '-y', '+y')),
+            dx, RHO_F, o.hdx)
+        coords, ids, masses = [[], []], [], []
+        for k, c in enumerate(CENTRES):
+            c = np.array(c)
+            # On the fluid's lattice, the upper disk shifted with its 10 um
+            # offset.
+            pts, _ = solid_body(lambda x, y: inside(x, y, k), c - 0.5 * D,
+                                c + 0.5 * D, dx, layers, RHO_B,
+                                origin=(c[0] - CENTRES[1][0], 0.0))
+            coords[0].append(pts[0])
+            coords[1].append(pts[1])
+            ids.append(np.full(pts[0].size, k))
+            masses.append(disk_mass_properties(c, 0.5 * D, RHO_B, 2))
+        disks = particle_array('disks', [np.concatenate(c) for c in coords],
+                               dx, RHO_F, o.hdx, body_id=np.concatenate(ids))
+        self.scheme.setup_properties([fluid, wall, disks])
+        contact = BodyContact(
+            Material(1e7, 0.3, RHO_B), radius=[0.5 * D] * 2,
+            planes=[PlaneWall((0, 0, 0), (0, 1, 0)),
+                    PlaneWall((0, 0, 0), (1, 0, 0)),
+                    PlaneWall((WIDTH, 0, 0), (-1, 0, 0))],
+            wall_material=Material(1e7, 0.3, RHO_B), restitution=0.5,
+            wall_restitution=0.5, gap=dx, v_max=U_REF)
+        self.bodies = self.scheme.make_rigid_bodies(
+            disks, mass_properties=masses, contact=contact,
+            gravity=(0.0, -(1 - RHO_F / RHO_B) * G, 0.0))
+        self.recorded_bodies = self.bodies
+        pad = 0.5 * dx
+        self.watchdog = Watchdog({
+            'fluid': ((-pad, -pad), (WIDTH + pad, HEIGHT + pad)),
+            'bodies': ((0.0, 0.0), (WIDTH, HEIGHT))})
+        return [fluid, wall, disks, self.bodies.array]
+
+    def post_process(self, info_fname):
+        self.read_info(info_fname)
+        h = BodyHistory.load(self.body_history_file)
+        t = h['t']
+        errors, curves = {}, {'history': {'t': t}}
+        for k in (1, 2):
+            v = h['v'][:, k - 1, 1]
+            curves['history']['v%d' % k] = v
+            curves['history']['x%d' % k] = h['x'][:, k - 1, 0]
+            curves['history']['y%d' % k] = h['x'][:, k - 1, 1]
+            for source in ('Hashemi_2012', 'Ng_2021'):
+                tr, vr = reference(source, k)
+                use = tr <= t[-1]
+                errors['v%d_rms_%s_rel' % (k, source)] = rms(
+                    np.interp(tr[use], t, v) - vr[use]) / np.abs(vr).max()
+        gap = np.linalg.norm(h['x'][:, 0, :2] - h['x'][:, 1, :2], axis=1) - D
+        curves['history']['surface_gap'] = gap
+        out = self.save_results(errors, curves, dx=self.dx,
+                                min_surface_gap=float(gap.min()))
+        self._plot(curves['history'])
+        print('Two settling disks (D/dx = %g):' % self.options.d_dx,
+              {k: '%.3g' % v for k, v in errors.items()})
+        return out
+
+    def _plot(self, c):
+        import matplotlib
+        matplotlib.use('Agg')
+        import matplotlib.pyplot as plt
+        fig, ax = plt.subplots(figsize=(5.5, 4))
+        for k, colour in ((1, 'r'), (2, 'b')):
+            for source, style in (('Hashemi_2012', 'o'), ('Ng_2021', 's')):
+                ax.plot(*reference(source, k), colour + style, ms=3,
+                        mfc='none', label='disk %d, %s' % (k, source))
+            ax.plot(c['t'], c['v%d' % k], colour + '-',
+                    label='disk %d, sph_dem' % k)
+        ax.set_xlabel('t [s]')
+        ax.set_ylabel('vertical velocity [m/s]')
+        ax.legend(fontsize=7)
+        fig.tight_layout()
+        fig.savefig(os.path.join(self.output_dir, 'velocities.png'), dpi=150)
+        plt.close(fig)
+
+
+if __name__ == '__main__':
+    app = TwoParticlesSettling()
+    app.run()
