@@ -6,7 +6,10 @@ the cube starts at rest with its centre on the free surface, sinks and
 lands on the bottom, which it meets through DEM contact of its surface
 particles (:class:`sph_dem.body_contact.BodyContact`, with a contact gap of
 two spacings that keeps a film of fluid particles under it, so it rests
-with its centre at 10 mm + 2 dx).
+with its centre at 10 mm + 2 dx). The contact (E = 1e8 Pa against a wall
+of 3e9 Pa) is resolved for a landing at up to 0.5 m/s (the cube lands at
+about 0.45 m/s) with 15 steps, which keeps its time step above the fluid's
+(at 50 steps and 1 m/s it was 3.2 times smaller).
 
 Compared with the experiment of Wu et al. (2014) (and Qiu et al.'s
 re-digitisation): the height of the cube's centre above the bottom against
@@ -98,7 +101,8 @@ class CubeWaterEntry3D(SPHDEMApplication):
         contact = BodyContact(
             Material(1e8, 0.3, RHO_B), planes=planes,
             wall_material=Material(3e9, 0.35, 1200.0), restitution=0.3,
-            wall_restitution=0.3, point_radius=0.5 * dx, gap=GAP * dx)
+            wall_restitution=0.3, point_radius=0.5 * dx, gap=GAP * dx,
+            v_max=0.5, steps_per_contact=15)
         self.bodies = self.scheme.make_rigid_bodies(
             cube, mass_properties=[mass], contact=contact)
         self.recorded_bodies = self.bodies

@@ -3,7 +3,14 @@
 Wedge: breadth 1.2 m, deadrise 25 degrees, mass 94 kg per unit depth,
 keel touching the free surface at t = 0 with a downward speed of 5.05 m/s
 (Sun et al. 2015; experiment of Yettou et al.). Tank 3 m wide, 1.5 m of
-water; no viscosity, delta-SPH diffusion, c0 = 10 x 5.05 m/s; to 40 ms.
+water; no viscosity, delta-SPH diffusion, artificial viscosity alpha = 0.05,
+c0 = 10 x 5.05 m/s; to 40 ms.
+
+The force oscillates about its mean with the acoustic period of the
+artificial sound speed (about 1.5 ms; alpha = 0.05 takes the RMS against
+Sun et al.'s force from 30 % to 21 % at dx = 10 mm, where alpha = 0 gives
+the speed 1.9 % from BEM and 0.05 gives 1.3 %). The errors are given for the
+raw force and for its 2 ms running mean.
 
 - ``--mode free`` (default): the wedge is decelerated by the water. Its
   downward speed is compared with the experiment (Yettou et al.), the BEM
@@ -53,6 +60,15 @@ def reference(name):
     return 1e-3 * t[order], y[order]
 
 
+def running_mean(t, f, window):
+    """Mean of f(t) over the centred window (shrunk at the ends)."""
+    out = np.empty_like(f)
+    for i, ti in enumerate(t):
+        near = np.abs(t - ti) <= 0.5 * window
+        out[i] = f[near].mean()
+    return out
+
+
 def wagner_force(t, v=V0):
     return RHO0 * np.pi * (np.pi / (2 * np.tan(DEADRISE))) ** 2 * v ** 3 * t
 
@@ -84,7 +100,7 @@ class WedgeEntry(SPHDEMApplication):
     def create_scheme(self):
         return SPHDEMScheme(dim=2, fluids=['fluid'], walls=['wall'],
                             rigid_bodies=['wedge'], rho0=RHO0, c0=1.0,
-                            h0=1.0, nu=0.0, alpha=0.0)
+                            h0=1.0, nu=0.0, alpha=0.05)
 
     def configure_scheme(self):
         tf = self.options.final_time or 0.04
@@ -94,7 +110,7 @@ class WedgeEntry(SPHDEMApplication):
     def create_particles(self):
         o, dx = self.options, self.options.dx
         layers = wall_layers(self.scheme.get_kernel(), o.hdx)
-        fluid, wall = still_water_tank(dx, WIDTH, DEPTH, DEPTH + HEIGHT,
+        fluid, wall = still_water_tank(dx, WIDTH, DEPTH, DEPTH + 0.3,
                                        o.hdx, layers, RHO0, self.scheme.c0,
                                        G)
         keel = np.array([0.5 * WIDTH, DEPTH])
@@ -159,8 +175,10 @@ class WedgeEntry(SPHDEMApplication):
                     np.interp(tr[use], t, speed) - vr[use]) / V0
             tf_, fr = reference('SPH force')
             use = tf_ <= t[-1]
-            errors['force_rms_SPH_rel'] = rms(
-                np.interp(tf_[use], t, force) - fr[use]) / fr.max()
+            for key, f in (('', force), ('_2ms_mean', running_mean(
+                    t, force, 0.002))):
+                errors['force_rms_SPH_rel' + key] = rms(
+                    np.interp(tf_[use], t, f) - fr[use]) / fr.max()
         else:
             early = (t > 0.002) & (t <= 0.01)
             errors = {
@@ -196,7 +214,9 @@ class WedgeEntry(SPHDEMApplication):
             fig, a2 = plt.subplots(figsize=(5, 4))
             a2.plot(ms, wagner_force(t), 'b--', label='Wagner')
             a2.plot(ms, von_karman_force(t), 'k:', label='von Karman')
-        a2.plot(ms, force, 'r-', label=label)
+        a2.plot(ms, force, 'r-', lw=0.7, label=label)
+        a2.plot(ms, running_mean(t, force, 0.002), 'm-', lw=1.5,
+                label='its 2 ms running mean')
         a2.set_ylabel('vertical fluid force [N/m]')
         for ax in fig.axes:
             ax.set_xlabel('t [ms]')

@@ -226,3 +226,14 @@ def test_body_contact_is_hertz_with_damping():
     assert contact.max_overlap == pytest.approx(0.05)
     # Far from the floor: no wall force.
     assert F[0, 1] == 0.0
+
+
+def test_forced_wedge_slamming_force_lies_between_the_theories(run_example):
+    """A wedge driven into water at 5.05 m/s: over 2-10 ms the slamming
+    force lies between von Karman's (no pile-up) and Wagner's, as the
+    similarity solution of Zhao & Faltinsen does."""
+    app = run_example('wedge_entry', 'WedgeEntry', '--mode', 'forced',
+                      '--dx', '0.02', '--tf', '0.01')
+    e = read_results(app.output_dir)['errors']
+    assert 1.0 < e['force_over_von_karman']
+    assert e['force_over_wagner'] < 1.0

@@ -1,0 +1,73 @@
+r"""Mixing and dispersion metrics of particle populations (paper section 6.7).
+
+All functions take particle centres as an (n, dim) array and work in 2D
+and 3D alike.
+
+**Lacey mixing index** (Lacey 1954) of two populations on a grid of cells:
+with :math:`p` the overall fraction of population A, :math:`c_k` its
+fraction in cell *k* holding :math:`n_k` particles, and the particle-weighted
+variance :math:`\sigma^2 = \sum_k n_k (c_k - p)^2 / \sum_k n_k`,
+
+.. math::
+    M = \frac{\sigma_0^2 - \sigma^2}{\sigma_0^2 - \sigma_r^2}, \qquad
+    \sigma_0^2 = p(1 - p), \qquad \sigma_r^2 = \frac{p(1 - p)}{\bar n},
+
+where :math:`\sigma_0^2` is the variance of a fully segregated state (every
+cell pure), :math:`\sigma_r^2` that of a random mixture with
+:math:`\bar n` particles a cell. M = 0 when segregated, 1 when randomly
+mixed. Only occupied cells count.
+"""
+
+import numpy as np
+
+
+def _cell_index(positions, lo, hi, cells):
+    positions = np.atleast_2d(np.asarray(positions, float))
+    lo, hi = np.asarray(lo, float), np.asarray(hi, float)
+    cells = np.broadcast_to(np.asarray(cells, int), lo.shape)
+    k = np.floor((positions - lo) / (hi - lo) * cells).astype(int)
+    k = np.clip(k, 0, cells - 1)
+    return np.ravel_multi_index(tuple(k.T), tuple(cells))
+
+
+def lacey_index(positions, is_a, lo, hi, cells):
+    """Lacey mixing index of population A (``is_a`` True) against the rest,
+    on ``cells`` cells per axis of the box [lo, hi]. Particles outside the
+    box count in the nearest cell."""
+    is_a = np.asarray(is_a, bool)
+    p = is_a.mean()
+    if p in (0.0, 1.0):
+        raise ValueError('lacey_index: both populations must be present.')
+    cell = _cell_index(positions, lo, hi, cells)
+    n = np.bincount(cell)
+    a = np.bincount(cell, weights=is_a.astype(float), minlength=n.size)
+    occupied = n > 0
+    n, a = n[occupied], a[occupied]
+    variance = np.sum(n * (a / n - p) ** 2) / n.sum()
+    s0 = p * (1.0 - p)
+    sr = s0 / n.mean()
+    return float((s0 - variance) / (s0 - sr))
+
+
+def dispersion(positions):
+    """Standard deviation of the positions along each axis and their mean
+    (centre of mass of equal particles): ``(std, mean)``."""
+    positions = np.atleast_2d(np.asarray(positions, float))
+    return positions.std(axis=0), positions.mean(axis=0)
+
+
+def suspended_fraction(heights, radius, floor=0.0, clearance=0.1):
+    """Fraction of particles whose bottom is more than ``clearance`` times
+    their radius above the floor (the rest rest on the bottom)."""
+    heights = np.asarray(heights, float)
+    radius = np.broadcast_to(np.asarray(radius, float), heights.shape)
+    return float(np.mean(heights - radius - floor > clearance * radius))
+
+
+def segregation_index(positions, is_a, length):
+    """Distance between the centroids of population A and the rest, over
+    ``length`` (e.g. the fluid depth): 0 when they share a centroid."""
+    positions = np.atleast_2d(np.asarray(positions, float))
+    is_a = np.asarray(is_a, bool)
+    gap = positions[is_a].mean(axis=0) - positions[~is_a].mean(axis=0)
+    return float(np.linalg.norm(gap) / length)

@@ -1,0 +1,56 @@
+"""Mixing metrics on hand-built configurations."""
+
+import numpy as np
+import pytest
+
+from sph_dem.mixing import (dispersion, lacey_index, segregation_index,
+                            suspended_fraction)
+
+
+def _grid(n_side, per_cell, dim=2):
+    """per_cell particles at the centre of each of n_side^dim unit cells."""
+    axes = [np.arange(n_side) + 0.5] * dim
+    centres = np.stack(np.meshgrid(*axes, indexing='ij'), -1).reshape(-1, dim)
+    return np.repeat(centres, per_cell, axis=0)
+
+
+@pytest.mark.parametrize('dim', [2, 3])
+def test_lacey_is_zero_when_every_cell_is_pure(dim):
+    x = _grid(4, 10, dim)
+    is_a = x[:, 0] < 2.0          # left half A, right half B
+    assert lacey_index(x, is_a, [0] * dim, [4] * dim, 4) == 0.0
+
+
+def test_lacey_is_one_for_a_random_mixture():
+    rng = np.random.default_rng(1)
+    x = rng.uniform(0, 1, (200000, 2))
+    is_a = rng.uniform(size=len(x)) < 0.3
+    assert lacey_index(x, is_a, [0, 0], [1, 1], 10) == \
+        pytest.approx(1.0, abs=0.03)
+
+
+def test_lacey_by_hand():
+    # Two cells of 4: cell 0 holds 3 A, cell 1 holds 1 A; p = 1/2.
+    x = np.array([[0.25, 0.5]] * 4 + [[0.75, 0.5]] * 4)
+    is_a = np.array([1, 1, 1, 0, 1, 0, 0, 0], bool)
+    variance = (4 * 0.25 ** 2 + 4 * 0.25 ** 2) / 8
+    s0, sr = 0.25, 0.25 / 4
+    assert lacey_index(x, is_a, [0, 0], [1, 1], [2, 1]) == \
+        pytest.approx((s0 - variance) / (s0 - sr))
+
+
+def test_lacey_needs_both_populations():
+    with pytest.raises(ValueError, match='both populations'):
+        lacey_index(np.zeros((3, 2)), [True] * 3, [0, 0], [1, 1], 2)
+
+
+def test_dispersion_suspension_and_segregation():
+    x = np.array([[0.0, 0.1], [2.0, 0.1], [0.0, 1.0], [2.0, 1.0]])
+    std, mean = dispersion(x)
+    np.testing.assert_allclose(std, [1.0, 0.45])
+    np.testing.assert_allclose(mean, [1.0, 0.55])
+    # Radius 0.1: the two at y = 0.1 rest on the floor.
+    assert suspended_fraction(x[:, 1], 0.1) == 0.5
+    is_a = np.array([True, True, False, False])
+    assert segregation_index(x, is_a, 0.9) == pytest.approx(1.0)
+    assert segregation_index(x, [True, False, False, True], 0.9) == 0.0
