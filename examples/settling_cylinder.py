@@ -25,8 +25,8 @@ import numpy as np
 
 from sph_dem.analysis import BodyHistory, read_csv, refdata_dir, rms
 from sph_dem.app import SPHDEMApplication
-from sph_dem.geometry import (block, box_walls, disk_mass_properties,
-                              particle_array, solid_body)
+from sph_dem.geometry import (disk_mass_properties, particle_array,
+                              solid_body, still_water_tank)
 from sph_dem.scheme import SPHDEMScheme
 from sph_dem.validation import Watchdog, require_positive
 from sph_dem.walls import wall_layers
@@ -77,13 +77,10 @@ class SettlingCylinder(SPHDEMApplication):
 
         def inside(x, y):
             return (x - centre[0]) ** 2 + (y - centre[1]) ** 2 < 0.25 * D * D
-        xy = block(dx, (0, 0), (WIDTH, HEIGHT))
-        wet = ~inside(*xy)
-        fluid = particle_array('fluid', [c[wet] for c in xy], dx, RHO_F,
-                               o.hdx)
-        wall = particle_array('wall', box_walls(
-            dx, (0, 0), (WIDTH, HEIGHT), layers, ('-x', '+x', '-y', '+y')),
-            dx, RHO_F, o.hdx)
+        # No gravity in the fluid: a closed channel of uniform density.
+        fluid, wall = still_water_tank(dx, WIDTH, HEIGHT, HEIGHT, o.hdx,
+                                       layers, RHO_F, self.scheme.c0, 0.0,
+                                       exclude=inside, closed=True)
         body_xy, _ = solid_body(inside, centre - 0.5 * D, centre + 0.5 * D,
                                 dx, layers, RHO_B, origin=(0.0, 0.0))
         cylinder = particle_array('cylinder', body_xy, dx, RHO_F, o.hdx,

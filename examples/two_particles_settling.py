@@ -23,8 +23,8 @@ import numpy as np
 from sph_dem.analysis import BodyHistory, read_csv, refdata_dir, rms
 from sph_dem.app import SPHDEMApplication
 from sph_dem.body_contact import BodyContact
-from sph_dem.geometry import (block, box_walls, disk_mass_properties,
-                              particle_array, solid_body)
+from sph_dem.geometry import (disk_mass_properties, particle_array,
+                              solid_body, still_water_tank)
 from sph_dem.materials import Material
 from sph_dem.scheme import PlaneWall, SPHDEMScheme
 from sph_dem.validation import Watchdog, require_positive
@@ -80,13 +80,10 @@ class TwoParticlesSettling(SPHDEMApplication):
             which = range(2) if k is None else [k]
             return np.any([(x - CENTRES[i][0]) ** 2 + (y - CENTRES[i][1]) ** 2
                            < 0.25 * D * D for i in which], axis=0)
-        xy = block(dx, (0, 0), (WIDTH, HEIGHT))
-        wet = ~inside(*xy)
-        fluid = particle_array('fluid', [c[wet] for c in xy], dx, RHO_F,
-                               o.hdx)
-        wall = particle_array('wall', box_walls(
-            dx, (0, 0), (WIDTH, HEIGHT), layers, ('-x', '+x', '-y', '+y')),
-            dx, RHO_F, o.hdx)
+        # No gravity in the fluid: a closed channel of uniform density.
+        fluid, wall = still_water_tank(dx, WIDTH, HEIGHT, HEIGHT, o.hdx,
+                                       layers, RHO_F, self.scheme.c0, 0.0,
+                                       exclude=inside, closed=True)
         coords, ids, masses = [[], []], [], []
         for k, c in enumerate(CENTRES):
             c = np.array(c)

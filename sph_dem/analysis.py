@@ -41,11 +41,14 @@ def load_output(fname):
 
 
 def linf(values):
-    return float(np.max(np.abs(values))) if len(values) else 0.0
+    """Largest magnitude; NaN when there is nothing to compare."""
+    return float(np.max(np.abs(values))) if len(values) else np.nan
 
 
 def rms(values):
-    return float(np.sqrt(np.mean(np.square(values)))) if len(values) else 0.0
+    """Root mean square; NaN when there is nothing to compare."""
+    return float(np.sqrt(np.mean(np.square(values)))) if len(values) else \
+        np.nan
 
 
 def convergence_order(resolutions, errors):

@@ -188,15 +188,16 @@ def disk_mass_properties(centre, radius, rho, dim):
 
 
 def still_water_tank(dx, width, depth, tank_height, hdx, layers, rho0, c0,
-                     g, exclude=None):
+                     g, exclude=None, closed=False):
     """Water at rest in an open tank, y up: a fluid block ``width`` by
     ``depth`` (2D), or ``width = (lx, lz)`` in plan by ``depth`` (3D), with
     the hydrostatic density of the linear equation of state,
     ``rho0 (1 + rho0 g (depth - y) / K)``, and its pressure, and Adami walls
     ``tank_height`` high on the sides and bottom. Fluid points for which
-    ``exclude(*coords)`` is true (a body) are left out. Returns ``(fluid,
-    wall)``; the scheme's ``setup_properties`` must still be called on
-    them."""
+    ``exclude(*coords)`` is true (a body) are left out; ``closed`` puts a
+    lid on the tank at ``tank_height`` (a closed channel filled to it).
+    Returns ``(fluid, wall)``; the scheme's ``setup_properties`` must still
+    be called on them."""
     plan = tuple(np.atleast_1d(width).astype(float))
     dim = len(plan) + 1
     hi = (plan[0], depth) + plan[1:]
@@ -211,7 +212,8 @@ def still_water_tank(dx, width, depth, tank_height, hdx, layers, rho0, c0,
     fluid = particle_array('fluid', xy, dx, rho0 * (1.0 + p / K), hdx)
     fluid.add_property('p')
     fluid.p[:] = p
-    faces = ('-x', '+x', '-y') + (('-z', '+z') if dim == 3 else ())
+    faces = ('-x', '+x', '-y') + (('+y',) if closed else ()) + \
+        (('-z', '+z') if dim == 3 else ())
     wall = particle_array('wall', box_walls(dx, lo, top, layers, faces), dx,
                           rho0, hdx)
     return fluid, wall

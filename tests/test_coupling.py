@@ -156,6 +156,18 @@ def test_neutral_body_in_still_water(run_example):
     assert e['max_angle_rad'] < 1e-9
 
 
+def test_heavy_body_resting_on_the_bottom_feels_its_buoyancy(run_example):
+    """A square of twice the water density resting on the tank bottom
+    (through DEM contact) stays there and the fluid pushes it up with
+    rho_f g V, within 2 %."""
+    app = run_example('body_in_still_water', 'BodyInStillWater', '--ratio',
+                      '2', '--on-bottom', '--settle', '0', '--tf', '0.5')
+    e = read_results(app.output_dir)['errors']
+    assert e['buoyancy_rel'] < 0.02
+    assert e['drift_over_D'] < 0.01
+    assert e['fluid_inside_body'] == 0
+
+
 # ----------------------------------------------------------------------------
 # Lean assembly
 FLUID_SCENE = dict(dim=2, fluids=['fluid'], walls=['wall'], rho0=1000.0,
