@@ -153,6 +153,7 @@ class RigidBodies:
         self.L = np.einsum('nij,nj->ni', self.I_body, np.asarray(omega, float))
         self.gravity = np.asarray(gravity, float)
         self.contact = contact
+        self.substeps = 1
         self.kinematics = [None] * n
         # No force before the first evaluation: the dummy particles' first
         # pressure extrapolation then sees a body at rest, not in free fall.
@@ -160,6 +161,8 @@ class RigidBodies:
         self.T = np.zeros((n, 3))
         self.F_members = np.zeros((n, 3))
         self.T_members = np.zeros((n, 3))
+        self.F_contact = np.zeros((n, 3))
+        self.T_contact = np.zeros((n, 3))
         self.array = get_particle_array(
             name=name, x=self.x[:, 0].copy(), y=self.x[:, 1].copy(),
             z=self.x[:, 2].copy(), m=self.M.copy(), h=np.zeros(n))
@@ -202,9 +205,9 @@ class RigidBodies:
             n = np.einsum('nij,nj->ni', self.R[self.bid], self.n_body)
             pa.nx[:], pa.ny[:], pa.nz[:] = n.T
         if 'au' in pa.properties:
-            a = (self.F / self.M[:, None])[self.bid] + np.cross(
-                self.angular_acceleration(omega)[self.bid], r) + np.cross(
-                w, np.cross(w, r))
+            a = ((self.F + self.F_contact) / self.M[:, None])[self.bid] + \
+                np.cross(self.angular_acceleration(omega)[self.bid], r) + \
+                np.cross(w, np.cross(w, r))
             pa.au[:], pa.av[:], pa.aw[:] = a.T
 
     def angular_acceleration(self, omega):
@@ -213,7 +216,7 @@ class RigidBodies:
         :math:`\boldsymbol{\alpha} = \mathbf{I}^{-1}(\mathbf{T} -
         \boldsymbol{\omega}\times\mathbf{L})`, with the inertia in the
         global frame."""
-        torque = self.T - np.cross(omega, self.L)
+        torque = self.T + self.T_contact - np.cross(omega, self.L)
         return self.omega_of(self.R, torque)
 
     def prescribe(self, body, kinematics):
@@ -249,7 +252,9 @@ class RigidBodies:
         contact with spheres), its weight, and body-level contact
         (:class:`sph_dem.body_contact.BodyContact`) if any. Immersed bodies
         then solve for their acceleration with the dummy pressure implicit
-        (:meth:`solve_implicit_dummy_pressure`)."""
+        (:meth:`solve_implicit_dummy_pressure`). With ``substeps`` > 1 the
+        contact part is kept apart in ``F_contact``, ``T_contact``: it is
+        integrated in the sub-steps of :meth:`drift`."""
         pa = self.members
         f = np.c_[pa.fx, pa.fy, pa.fz]
         r = np.c_[pa.x, pa.y, pa.z] - self.x[self.bid]
@@ -266,6 +271,10 @@ class RigidBodies:
         else:
             self.F = self.F_members + F_other
             self.T = self.T_members + T_other
+        if self.substeps > 1:
+            self.F -= fc
+            self.T -= tc
+            self.F_contact, self.T_contact = fc, tc
         for b, (v, w, a, alpha) in self._prescribed(t).items():
             # The force and torque that produce the prescribed motion.
             I_world = self.R[b] @ self.I_body[b] @ self.R[b].T
@@ -328,6 +337,32 @@ class RigidBodies:
         self.mirror()
 
     def drift(self, dt, iterations=3):
+        """Advance positions and orientations over ``dt``; with ``substeps``
+        > 1, in that many velocity-Verlet sub-steps of the body contacts
+        (multiple time stepping, r-RESPA of Tuckerman et al. 1992: the
+        slow fluid force and weight kick in :meth:`kick` over the whole
+        step, the stiff contacts inside it)."""
+        if self.substeps == 1:
+            self._rotate_and_translate(dt, iterations)
+            self.place_members()
+            self.mirror()
+            return
+        h = dt / self.substeps
+        free = np.array([k is None for k in self.kinematics])
+        for _ in range(self.substeps):
+            self._contact_kick(0.5 * h, free)
+            self._rotate_and_translate(h, iterations)
+            self.place_members()
+            self.F_contact, self.T_contact = self.contact.forces(self)
+            self._contact_kick(0.5 * h, free)
+        self.place_members()
+        self.mirror()
+
+    def _contact_kick(self, h, free):
+        self.v[free] += h * self.F_contact[free] / self.M[free, None]
+        self.L[free] += h * self.T_contact[free]
+
+    def _rotate_and_translate(self, dt, iterations):
         self.x += dt * self.v
         w = self.omega
         for _ in range(iterations):
@@ -335,8 +370,6 @@ class RigidBodies:
             w = self.omega_of(R_half, self.L)
         self.R = orthonormalise(np.einsum('nij,njk->nik', rotation(w, dt),
                                           self.R))
-        self.place_members()
-        self.mirror()
 
     def mirror(self):
         """Copy the body state into the output particle array."""

@@ -469,18 +469,22 @@ class SPHDEMScheme(Scheme):
 
     def make_rigid_bodies(self, members, name='bodies', inertia=None,
                           omega=None, max_angle=0.02, mass_properties=None,
-                          contact=None, gravity=None):
+                          contact=None, gravity=None, contact_substeps=True):
         """The :class:`RigidBodies` of a member array (after
         :meth:`setup_properties`), stepped by the integrator; add its
         ``array`` to the particles for output. Lowers the time step so that
-        no body turns by more than ``max_angle`` radians a step, and, with a
-        :class:`sph_dem.body_contact.BodyContact`, to its contact limit.
+        no body turns by more than ``max_angle`` radians a step.
 
         Immersed bodies (a scheme with fluid) need ``mass_properties``
         (:func:`sph_dem.geometry.solid_body`): their members are dummy
         particles whose ``m`` is the fluid's. ``gravity`` overrides the
         scheme's for the bodies (e.g. reduced by buoyancy in a fluid
-        without gravity)."""
+        without gravity).
+
+        Where the contact needs a shorter step than the fluid, the bodies
+        integrate their contacts in sub-steps of each fluid step
+        (:meth:`RigidBodies.drift`); ``contact_substeps=False`` lowers the
+        step of the whole scene instead (single rate)."""
         if members.name not in self.rigid_bodies:
             raise ValueError('make_rigid_bodies: %r is not among the '
                              'scheme\'s rigid_bodies %s'
@@ -496,10 +500,18 @@ class SPHDEMScheme(Scheme):
         self.bodies.append(bodies)
         if self.solver is not None:
             dt = bodies.time_step(max_angle)
-            if contact is not None:
-                dt = min(dt, contact.time_step(bodies))
             if dt < self.solver.dt or not (self.fluids or self.spheres):
                 self.solver.dt = dt
+            if contact is not None:
+                dt_contact = contact.time_step(bodies)
+                if contact_substeps and self.fluids:
+                    bodies.substeps = max(1, int(np.ceil(
+                        self.solver.dt / dt_contact - 1e-9)))
+                elif dt_contact < self.solver.dt:
+                    self.solver.dt = dt_contact
+                print('sph_dem: body contact step %.4e s, %d sub-step(s) '
+                      'per step of %.4e s' % (dt_contact, bodies.substeps,
+                                              self.solver.dt))
         return bodies
 
     def _setup_spheres(self, pa, clean):

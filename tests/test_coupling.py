@@ -249,3 +249,40 @@ def test_forced_wedge_slamming_force_lies_between_the_theories(run_example):
     e = read_results(app.output_dir)['errors']
     assert 1.0 < e['force_over_von_karman']
     assert e['force_over_wagner'] < 1.0
+
+
+def _collide(substeps, dt, e=0.7):
+    """Two 20 g disk bodies meeting head-on at 1 m/s under gravity across
+    their line of centres; 3 ms."""
+    from sph_dem.body_contact import BodyContact
+    from sph_dem.materials import Material
+    bodies = _disk_bodies([(0.0, 0.2), (0.0205, 0.2)], [(0.5, 0), (-0.5, 0)],
+                          mass=0.01)
+    bodies.gravity = np.array([-9.81, 0.0, 0.0])
+    bodies.contact = BodyContact(Material(1e8, 0.3, 2500.0),
+                                 radius=[0.01, 0.01], restitution=e)
+    bodies.substeps = substeps
+    bodies.sum_forces()
+    for _ in range(int(round(3e-3 / dt))):
+        bodies.kick(0.5 * dt)
+        bodies.drift(dt)
+        bodies.sum_forces()
+        bodies.kick(0.5 * dt)
+    return bodies
+
+
+def test_contact_substeps_give_the_single_rate_result():
+    """Head-on collision of two disk bodies (restitution 0.7, contact time
+    about 1 ms) under a slow force (gravity along the line of centres):
+    50 contact sub-steps in each 0.5 ms step give the rebound of 500
+    single steps of 6 us, and the requested restitution."""
+    fine = _collide(1, 6e-6)
+    sub = _collide(50, 5e-4)
+    for b in (fine, sub):
+        assert b.v[0, 0] - b.v[1, 0] == pytest.approx(-0.7 * 1.0, rel=0.03)
+    np.testing.assert_allclose(sub.v, fine.v, atol=2e-3)
+    np.testing.assert_allclose(sub.x, fine.x, atol=2e-6)
+    # The same 0.5 ms step without sub-steps does not resolve the contact:
+    # the disks fly apart faster than they came.
+    coarse = _collide(1, 5e-4)
+    assert coarse.v[1, 0] - coarse.v[0, 0] > 2.0
