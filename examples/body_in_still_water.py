@@ -61,6 +61,12 @@ class BodyInStillWater(SPHDEMApplication):
                            help='Smoothing length over particle spacing.')
         group.add_argument('--settle', type=float, default=1.0,
                            help='Time the body is held still [s].')
+        group.add_argument('--E', type=float, default=1e9,
+                           help="Body Young's modulus [Pa] for its contacts.")
+        group.add_argument('--single-rate', action='store_true',
+                           dest='single_rate', default=False,
+                           help='Shrink the whole step to the contact step '
+                           'instead of sub-stepping the contacts.')
         group.add_argument('--on-bottom', action='store_true',
                            dest='on_bottom', default=False,
                            help='Start the body resting on the bottom.')
@@ -71,6 +77,7 @@ class BodyInStillWater(SPHDEMApplication):
         require_positive('--ratio', o.ratio)
         require_choice('--shape', o.shape, ('square', 'disk'))
         require_non_negative('--settle', o.settle)
+        require_positive('--E', o.E)
         self.scheme.configure(c0=10.0 * np.sqrt(2 * G * DEPTH),
                               h0=o.hdx * o.dx, gravity=(0.0, -G, 0.0))
 
@@ -115,7 +122,7 @@ class BodyInStillWater(SPHDEMApplication):
                               body_id=np.zeros(body_xy[0].size, int))
         self.scheme.setup_properties([fluid, wall, body])
         contact = BodyContact(
-            Material(1e9, 0.3, o.ratio * RHO0),
+            Material(o.E, 0.3, o.ratio * RHO0),
             radius=[0.5 * SIDE] if o.shape == 'disk' else None,
             planes=[PlaneWall((0, 0, 0), (0, 1, 0)),
                     PlaneWall((0, 0, 0), (1, 0, 0)),
@@ -123,7 +130,8 @@ class BodyInStillWater(SPHDEMApplication):
             wall_material=Material(69e9, 0.3, 2700.0), restitution=0.5,
             wall_restitution=0.5, point_radius=0.5 * dx, gap=GAP * dx)
         self.bodies = self.scheme.make_rigid_bodies(
-            body, mass_properties=[mass], contact=contact)
+            body, mass_properties=[mass], contact=contact,
+            contact_substeps=not o.single_rate)
         self.bodies.prescribe(0, lambda t: (
             (0, 0, 0), (0, 0, 0)) if t < o.settle else None)
         self.recorded_bodies = self.bodies
@@ -152,6 +160,7 @@ class BodyInStillWater(SPHDEMApplication):
             0.5 * (h['omega'][1:, 0, 2] + h['omega'][:-1, 0, 2]) *
             np.diff(t))])
         errors = {
+            'final_height_over_D': float(x[-1, 1] / SIDE),
             'fluid_inside_body': fluid_inside_body(
                 self.output_dir, self.fname,
                 lambda x, y, z: self.inside(x, y, 0.5 * self.options.dx),
@@ -165,7 +174,11 @@ class BodyInStillWater(SPHDEMApplication):
                               'buoyancy': np.full(t.size, buoyancy),
                               'x_cm': x[:, 0], 'y_cm': x[:, 1],
                               'angle': angle}}
-        out = self.save_results(errors, curves)
+        contact = getattr(getattr(self, 'bodies', None), 'contact', None)
+        extra = {} if contact is None else {
+            'largest_contact_overlap_over_radius': contact.largest_overlap,
+            'contact_substeps': self.bodies.substeps}
+        out = self.save_results(errors, curves, **extra)
         print('Body in still water:', {k: '%.3g' % v
                                        for k, v in errors.items()})
         return out

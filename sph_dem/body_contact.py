@@ -26,14 +26,22 @@ surfaces, so that no fluid particle is squeezed into a wall or a body
 (without it a body of ten times the water density landing on the bottom
 pushed fluid particles through the wall). Bodies then rest a gap apart.
 
-Contacts are frictionless: a tangential law for immersed bodies is not
-implemented yet.
+With ``friction`` > 0, disk and sphere bodies also carry the tangential
+law of :mod:`sph_dem.contact` (Mindlin spring :math:`k_t = 8G^*\sqrt{R^*
+\delta}` with a history per touching pair or body-wall pair, rotated onto
+the tangent plane, Tsuji damping, Coulomb cap :math:`\mu F_n`; torque
+:math:`(-R_i\mathbf{n})\times\mathbf{F}_t`), through the same helper
+:func:`sph_dem.contact.mindlin_tangential_force`; the histories live in a
+dictionary and are dropped on separation. Bodies without a radius touch
+the walls without friction.
 """
 
 import numpy as np
 
-from .contact import effective_modulus, hertz_normal_force
-from .materials import hertz_contact_time, hertz_damping_coefficient
+from .contact import (effective_modulus, effective_shear_modulus,
+                      hertz_normal_force, mindlin_tangential_force)
+from .materials import (hertz_contact_time, hertz_damping_coefficient,
+                        tangential_damping_coefficient)
 
 
 class BodyContact:
@@ -51,6 +59,9 @@ class BodyContact:
         Needed with planes.
     restitution, wall_restitution : float
         Body-body and body-wall restitution, in (0, 1].
+    friction, wall_friction : float
+        Coulomb coefficients of body-body and body-wall contact (disk and
+        sphere bodies); 0 keeps no tangential history.
     point_radius : float
         Radius of a surface particle in wall contact (half the spacing).
     gap : float
@@ -63,7 +74,8 @@ class BodyContact:
 
     def __init__(self, material, radius=None, planes=(), wall_material=None,
                  restitution=1.0, wall_restitution=1.0, point_radius=None,
-                 gap=0.0, v_max=1.0, steps_per_contact=50):
+                 gap=0.0, v_max=1.0, steps_per_contact=50, friction=0.0,
+                 wall_friction=0.0):
         if planes and wall_material is None:
             raise ValueError('BodyContact: wall_material is needed with '
                              'plane walls.')
@@ -77,11 +89,17 @@ class BodyContact:
         self.wall_material = wall_material
         self.alpha = hertz_damping_coefficient(restitution)
         self.alpha_wall = hertz_damping_coefficient(wall_restitution)
+        self.beta_t = tangential_damping_coefficient(restitution)
+        self.beta_t_wall = tangential_damping_coefficient(wall_restitution)
+        self.friction = friction
+        self.wall_friction = wall_friction
+        self.history = {}
         self.point_radius = point_radius
         self.gap = gap
         self.v_max = v_max
         self.steps_per_contact = steps_per_contact
         self.max_overlap = 0.0
+        self.largest_overlap = 0.0
 
     def time_step(self, bodies):
         """Hertz contact time of the lightest body against another (sphere
@@ -103,17 +121,24 @@ class BodyContact:
                                   self.wall_material.nu), r, m, self.v_max))
         return min(times) / self.steps_per_contact if times else np.inf
 
-    def forces(self, bodies):
+    def forces(self, bodies, dt=0.0):
         """Contact force and torque on each body, ``(n, 3)`` arrays each.
-        Also records the largest overlap relative to the contact radius."""
+        ``dt`` is the time since the last call (it advances the tangential
+        histories). Also records the largest overlap relative to the contact
+        radius (gap included), now (``max_overlap``) and over the run
+        (``largest_overlap``)."""
         F = np.zeros((bodies.n, 3))
         T = np.zeros((bodies.n, 3))
         self.max_overlap = 0.0
         if self.radius is not None:
-            self._sphere_pairs(bodies, F)
-            self._sphere_planes(bodies, F)
+            touching = set()
+            self._sphere_pairs(bodies, F, T, dt, touching)
+            self._sphere_planes(bodies, F, T, dt, touching)
+            self.history = {k: v for k, v in self.history.items()
+                            if k in touching}
         elif self.planes:
             self._points_on_planes(bodies, F, T)
+        self.largest_overlap = max(self.largest_overlap, self.max_overlap)
         return F, T
 
     def _hertz(self, overlap, vn, e_star, r_star, m_star, alpha):
@@ -121,12 +146,28 @@ class BodyContact:
         return hertz_normal_force(overlap, vn, kn,
                                   alpha * np.sqrt(m_star * kn))
 
-    def _sphere_pairs(self, bodies, F):
+    def _tangential(self, key, normal, vc, fn, e_star_g, r_star, m_star,
+                    beta_t, mu, overlap, dt, touching):
+        """Mindlin force of the contact ``key`` (its history kept in
+        ``self.history``), for the contact-point velocity ``vc``."""
+        touching.add(key)
+        h = self.history.setdefault(key, [[0.0], [0.0], [0.0]])
+        vt = vc - (vc @ normal) * normal
+        kt = 8.0 * e_star_g * np.sqrt(r_star * overlap)
+        ft = [0.0, 0.0, 0.0]
+        mindlin_tangential_force(h[0], h[1], h[2], 0, *normal, *vt, kt,
+                                 beta_t * np.sqrt(m_star * kt), mu * fn, dt,
+                                 ft)
+        return np.array(ft)
+
+    def _sphere_pairs(self, bodies, F, T, dt, touching):
         n = bodies.n
         if n < 2:
             return
         mat = self.material
         e_star = effective_modulus(mat.E, mat.nu, mat.E, mat.nu)
+        g_star = effective_shear_modulus(mat.E, mat.nu, mat.E, mat.nu)
+        w = bodies.omega
         d = bodies.x[:, None, :] - bodies.x[None, :, :]
         dist = np.linalg.norm(d, axis=2)
         reach = self.radius[:, None] + self.radius[None, :] + self.gap
@@ -137,25 +178,46 @@ class BodyContact:
             vn = np.dot(bodies.v[i] - bodies.v[j], normal)
             ri, rj = self.radius[i], self.radius[j]
             mi, mj = bodies.M[i], bodies.M[j]
-            fn = self._hertz(overlap, vn, e_star, ri * rj / (ri + rj),
-                             mi * mj / (mi + mj), self.alpha)
+            r_star, m_star = ri * rj / (ri + rj), mi * mj / (mi + mj)
+            fn = self._hertz(overlap, vn, e_star, r_star, m_star, self.alpha)
             F[i] += fn * normal
             F[j] -= fn * normal
+            if self.friction > 0.0:
+                vc = (bodies.v[i] - bodies.v[j] +
+                      np.cross(w[i], -ri * normal) -
+                      np.cross(w[j], rj * normal))
+                ft = self._tangential((i, j), normal, vc, fn, g_star, r_star,
+                                      m_star, self.beta_t, self.friction,
+                                      overlap, dt, touching)
+                F[i] += ft
+                F[j] -= ft
+                T[i] += np.cross(-ri * normal, ft)
+                T[j] += np.cross(-rj * normal, ft)
             self.max_overlap = max(self.max_overlap, overlap / min(ri, rj))
 
-    def _sphere_planes(self, bodies, F):
+    def _sphere_planes(self, bodies, F, T, dt, touching):
         if not self.planes:
             return
         mat, wall = self.material, self.wall_material
         e_star = effective_modulus(mat.E, mat.nu, wall.E, wall.nu)
-        for plane in self.planes:
+        g_star = effective_shear_modulus(mat.E, mat.nu, wall.E, wall.nu)
+        w = bodies.omega
+        for k, plane in enumerate(self.planes):
             p, nrm = np.asarray(plane.point), np.asarray(plane.normal)
             overlap = self.radius + self.gap - (bodies.x - p) @ nrm
             for i in np.nonzero(overlap > 0.0)[0]:
-                fn = self._hertz(overlap[i], bodies.v[i] @ nrm, e_star,
-                                 self.radius[i], bodies.M[i],
-                                 self.alpha_wall)
+                ri, mi = self.radius[i], bodies.M[i]
+                fn = self._hertz(overlap[i], bodies.v[i] @ nrm, e_star, ri,
+                                 mi, self.alpha_wall)
                 F[i] += fn * nrm
+                if self.wall_friction > 0.0:
+                    vc = bodies.v[i] + np.cross(w[i], -ri * nrm)
+                    ft = self._tangential(
+                        (i, 'plane', k), nrm, vc, fn, g_star, ri, mi,
+                        self.beta_t_wall, self.wall_friction, overlap[i], dt,
+                        touching)
+                    F[i] += ft
+                    T[i] += np.cross(-ri * nrm, ft)
                 self.max_overlap = max(self.max_overlap,
                                        overlap[i] / self.radius[i])
 

@@ -154,6 +154,8 @@ class RigidBodies:
         self.gravity = np.asarray(gravity, float)
         self.contact = contact
         self.substeps = 1
+        self._t_contact = 0.0
+        self._contact_current = False
         self.kinematics = [None] * n
         # No force before the first evaluation: the dummy particles' first
         # pressure extrapolation then sees a body at rest, not in free fall.
@@ -263,9 +265,14 @@ class RigidBodies:
         F_other = self.M[:, None] * self.gravity
         T_other = np.zeros((self.n, 3))
         if self.contact is not None:
-            fc, tc = self.contact.forces(self)
-            F_other += fc
-            T_other += tc
+            if self._contact_current:
+                # The last sub-step evaluated them at these positions.
+                fc, tc = self.F_contact, self.T_contact
+            else:
+                fc, tc = self.contact.forces(self, t - self._t_contact)
+                self._t_contact = t
+            F_other = F_other + fc
+            T_other = T_other + tc
         if 'xbar_x' in pa.properties:
             self.solve_implicit_dummy_pressure(r, F_other, T_other)
         else:
@@ -353,8 +360,9 @@ class RigidBodies:
             self._contact_kick(0.5 * h, free)
             self._rotate_and_translate(h, iterations)
             self.place_members()
-            self.F_contact, self.T_contact = self.contact.forces(self)
+            self.F_contact, self.T_contact = self.contact.forces(self, h)
             self._contact_kick(0.5 * h, free)
+        self._contact_current = True
         self.place_members()
         self.mirror()
 

@@ -286,3 +286,37 @@ def test_contact_substeps_give_the_single_rate_result():
     # the disks fly apart faster than they came.
     coarse = _collide(1, 5e-4)
     assert coarse.v[1, 0] - coarse.v[0, 0] > 2.0
+
+
+def test_body_friction_turns_sliding_into_rolling():
+    """A disk body sliding at 1 m/s along a floor with mu = 0.3 ends
+    rolling at 2/3 of its speed (I = m R^2 / 2), with omega R = -u."""
+    from sph_dem.body_contact import BodyContact
+    from sph_dem.materials import Material
+    from sph_dem.scheme import PlaneWall
+    R, m = 0.05, 1.0
+    members = get_particle_array(name='disk', x=np.zeros(1), y=np.full(1, R),
+                                 u=np.ones(1), m=np.full(1, m), h=np.ones(1))
+    for prop in ('fx', 'fy', 'fz'):
+        members.add_property(prop)
+    members.add_property('body_id', type='int')
+    bodies = RigidBodies(members, gravity=(0.0, -9.81, 0.0), inertia=[
+        m * R * R * np.diag([0.25, 0.25, 0.5])])
+    rubber = Material(1e7, 0.3, 1000.0)
+    bodies.contact = BodyContact(rubber, radius=[R], restitution=0.5,
+                                 wall_restitution=0.5, wall_friction=0.3,
+                                 planes=[PlaneWall((0, 0, 0), (0, 1, 0))],
+                                 wall_material=rubber)
+    dt = bodies.contact.time_step(bodies)
+    t = 0.0
+    bodies.sum_forces(t)
+    while t < 0.3:
+        bodies.kick(0.5 * dt)
+        bodies.drift(dt)
+        t += dt
+        bodies.sum_forces(t)
+        bodies.kick(0.5 * dt)
+    assert bodies.v[0, 0] == pytest.approx(2.0 / 3.0, rel=0.01)
+    assert bodies.omega[0, 2] * R == pytest.approx(-bodies.v[0, 0], rel=0.01)
+    # One history: the disk and the floor.
+    assert list(bodies.contact.history) == [(0, 'plane', 0)]
