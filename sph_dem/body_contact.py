@@ -37,11 +37,44 @@ the walls without friction.
 """
 
 import numpy as np
+from scipy.spatial import cKDTree
 
 from .contact import (effective_modulus, effective_shear_modulus,
                       hertz_normal_force, mindlin_tangential_force)
 from .materials import (hertz_contact_time, hertz_damping_coefficient,
                         tangential_damping_coefficient)
+
+
+class Obstacle:
+    """The outer surface of other rigid bodies (e.g. a stirrer with
+    prescribed motion) for disk and sphere bodies to touch.
+
+    ``normals`` are the members' outward normals in their initial placement
+    (:func:`sph_dem.geometry.surface_normals`; zero inside), ``material``
+    the obstacle's, ``point_radius`` half the member spacing: the surface
+    lies that far out from the outer members. A sphere touches the plane of
+    its nearest outer member, as if the obstacle were flat there.
+    ``force`` and ``torque`` (about each obstacle body's centre) hold the
+    spheres' push on the obstacle from the last evaluation."""
+
+    def __init__(self, bodies, normals, material, point_radius):
+        outer = np.linalg.norm(normals, axis=1) > 0.0
+        self.bodies = bodies
+        self.index = np.nonzero(outer)[0]
+        self.normals = np.asarray(normals, float)[outer]
+        self.material = material
+        self.point_radius = point_radius
+        self.force = np.zeros((bodies.n, 3))
+        self.torque = np.zeros((bodies.n, 3))
+
+    def surface(self):
+        """Positions, outward normals, velocities and body numbers of the
+        outer members now."""
+        b, pa, k = self.bodies, self.bodies.members, self.index
+        bid = b.bid[k]
+        n = np.einsum('nij,nj->ni', b.R[bid], self.normals)
+        return (np.c_[pa.x, pa.y, pa.z][k], n, np.c_[pa.u, pa.v, pa.w][k],
+                bid)
 
 
 class BodyContact:
@@ -61,7 +94,11 @@ class BodyContact:
         Body-body and body-wall restitution, in (0, 1].
     friction, wall_friction : float
         Coulomb coefficients of body-body and body-wall contact (disk and
-        sphere bodies); 0 keeps no tangential history.
+        sphere bodies); 0 keeps no tangential history. ``wall_friction``
+        also applies against obstacles.
+    obstacles : sequence of :class:`Obstacle`
+        Surfaces of other bodies (stirrers) that disk and sphere bodies
+        touch, with the wall restitution.
     point_radius : float
         Radius of a surface particle in wall contact (half the spacing).
     gap : float
@@ -75,7 +112,7 @@ class BodyContact:
     def __init__(self, material, radius=None, planes=(), wall_material=None,
                  restitution=1.0, wall_restitution=1.0, point_radius=None,
                  gap=0.0, v_max=1.0, steps_per_contact=50, friction=0.0,
-                 wall_friction=0.0):
+                 wall_friction=0.0, obstacles=()):
         if planes and wall_material is None:
             raise ValueError('BodyContact: wall_material is needed with '
                              'plane walls.')
@@ -94,6 +131,10 @@ class BodyContact:
         self.friction = friction
         self.wall_friction = wall_friction
         self.history = {}
+        self.obstacles = list(obstacles)
+        if self.obstacles and self.radius is None:
+            raise ValueError('BodyContact: obstacles are touched by bodies '
+                             'with a contact radius (disks, spheres).')
         self.point_radius = point_radius
         self.gap = gap
         self.v_max = v_max
@@ -134,6 +175,9 @@ class BodyContact:
             touching = set()
             self._sphere_pairs(bodies, F, T, dt, touching)
             self._sphere_planes(bodies, F, T, dt, touching)
+            for k, obstacle in enumerate(self.obstacles):
+                self._sphere_obstacle(k, obstacle, bodies, F, T, dt,
+                                      touching)
             self.history = {k: v for k, v in self.history.items()
                             if k in touching}
         elif self.planes:
@@ -220,6 +264,42 @@ class BodyContact:
                     T[i] += np.cross(-ri * nrm, ft)
                 self.max_overlap = max(self.max_overlap,
                                        overlap[i] / self.radius[i])
+
+    def _sphere_obstacle(self, k, obstacle, bodies, F, T, dt, touching):
+        mat, other = self.material, obstacle.material
+        e_star = effective_modulus(mat.E, mat.nu, other.E, other.nu)
+        g_star = effective_shear_modulus(mat.E, mat.nu, other.E, other.nu)
+        xs, ns, vs, owner = obstacle.surface()
+        obstacle.force[:] = 0.0
+        obstacle.torque[:] = 0.0
+        reach = self.radius + self.gap + 2.0 * obstacle.point_radius
+        dist, near = cKDTree(xs).query(bodies.x, distance_upper_bound=float(
+            reach.max()))
+        w = bodies.omega
+        for i in np.nonzero(np.isfinite(dist))[0]:
+            p, nrm = near[i], ns[near[i]]
+            height = (bodies.x[i] - xs[p]) @ nrm - obstacle.point_radius
+            overlap = self.radius[i] + self.gap - height
+            if overlap <= 0.0 or height < -self.radius[i]:
+                continue
+            ri, mi = self.radius[i], bodies.M[i]
+            vc = bodies.v[i] + np.cross(w[i], -ri * nrm) - vs[p]
+            fn = self._hertz(overlap, vc @ nrm, e_star, ri, mi,
+                             self.alpha_wall)
+            f = fn * nrm
+            if self.wall_friction > 0.0:
+                ft = self._tangential((i, 'obstacle', k), nrm, vc, fn, g_star,
+                                      ri, mi, self.beta_t_wall,
+                                      self.wall_friction, overlap, dt,
+                                      touching)
+                T[i] += np.cross(-ri * nrm, ft)
+                f = f + ft
+            F[i] += f
+            b = owner[p]
+            obstacle.force[b] -= f
+            obstacle.torque[b] -= np.cross(bodies.x[i] - ri * nrm -
+                                           obstacle.bodies.x[b], f)
+            self.max_overlap = max(self.max_overlap, overlap / ri)
 
     def _points_on_planes(self, bodies, F, T):
         pa = bodies.members

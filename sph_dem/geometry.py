@@ -217,3 +217,24 @@ def still_water_tank(dx, width, depth, tank_height, hdx, layers, rho0, c0,
     wall = particle_array('wall', box_walls(dx, lo, top, layers, faces), dx,
                           rho0, hdx)
     return fluid, wall
+
+
+def surface_normals(inside, coords, dx):
+    """Outward unit normals of the outer layer of a solid's lattice points
+    (zero deeper in): the mean direction to the neighbouring lattice points
+    (axes and diagonals) that lie outside, ``inside(*c)`` false. Returns an
+    (n, 3) array."""
+    dim = len(coords)
+    pts = np.c_[tuple(coords)]
+    offsets = np.array(np.meshgrid(*[[-1, 0, 1]] * dim, indexing='ij')
+                       ).reshape(dim, -1).T
+    offsets = offsets[np.any(offsets != 0, axis=1)]
+    normal = np.zeros((len(pts), 3))
+    for off in offsets:
+        out = ~inside(*(pts + off * dx).T)
+        unit = off / np.linalg.norm(off)
+        normal[out, :dim] += unit
+    size = np.linalg.norm(normal, axis=1)
+    outer = size > 1e-12
+    normal[outer] /= size[outer, None]
+    return normal

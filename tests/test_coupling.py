@@ -320,3 +320,50 @@ def test_body_friction_turns_sliding_into_rolling():
     assert bodies.omega[0, 2] * R == pytest.approx(-bodies.v[0, 0], rel=0.01)
     # One history: the disk and the floor.
     assert list(bodies.contact.history) == [(0, 'plane', 0)]
+
+
+def test_disk_comes_to_rest_on_an_obstacle_that_carries_its_weight():
+    """A disk body dropped onto a plate made of particles (a prescribed,
+    still body) settles on its surface, half a spacing above the outer
+    particles, and the plate carries the disk's weight."""
+    from sph_dem.body_contact import BodyContact, Obstacle
+    from sph_dem.geometry import surface_normals
+    from sph_dem.materials import Material
+    dx, R, m = 0.01, 0.05, 2.0
+
+    def slab(x, y):
+        return (np.abs(x) < 0.2) & (np.abs(y + 0.03) < 0.03)
+    xy, _ = solid_body(slab, (-0.2, -0.06), (0.2, 0.0), dx, 3, 1.0,
+                       origin=(0.0, 0.0))
+    plate_pa = get_particle_array(name='plate', x=xy[0], y=xy[1],
+                                  m=np.ones(xy[0].size), h=np.ones(xy[0].size))
+    disk_pa = get_particle_array(name='disk', x=np.zeros(1),
+                                 y=np.full(1, R + 0.01), m=np.full(1, m),
+                                 h=np.ones(1))
+    for pa in (plate_pa, disk_pa):
+        for prop in ('fx', 'fy', 'fz'):
+            pa.add_property(prop)
+        pa.add_property('body_id', type='int')
+    plate = RigidBodies(plate_pa, inertia=[np.eye(3)])
+    plate.prescribe(0, lambda t: ((0, 0, 0), (0, 0, 0)))
+    steel = Material(2e9, 0.3, 7800.0)
+    obstacle = Obstacle(plate, surface_normals(slab, xy, dx), steel, 0.5 * dx)
+    disk = RigidBodies(disk_pa, gravity=(0, -9.81, 0), inertia=[
+        m * R * R * np.diag([0.25, 0.25, 0.5])])
+    disk.contact = BodyContact(steel, radius=[R], obstacles=[obstacle],
+                               wall_restitution=0.3)
+    dt, t = 4e-5, 0.0           # 50 steps per contact
+    disk.sum_forces(t)
+    while t < 0.15:
+        disk.kick(0.5 * dt)
+        disk.drift(dt)
+        t += dt
+        disk.sum_forces(t)
+        disk.kick(0.5 * dt)
+    # On the surface (y = 0), less the static Hertz overlap under its weight.
+    kn = 4.0 / 3.0 * (2e9 / (2 * (1 - 0.09))) * np.sqrt(R)
+    assert disk.x[0, 1] == pytest.approx(R - (m * 9.81 / kn) ** (2 / 3),
+                                         abs=1e-7)
+    np.testing.assert_allclose(obstacle.force[0], [0, -m * 9.81, 0],
+                               rtol=1e-3, atol=1e-6)
+    assert abs(disk.v[0, 1]) < 1e-3
