@@ -165,9 +165,9 @@ class BodyContact:
     def forces(self, bodies, dt=0.0):
         """Contact force and torque on each body, ``(n, 3)`` arrays each.
         ``dt`` is the time since the last call (it advances the tangential
-        histories). Also records the largest overlap relative to the contact
-        radius (gap included), now (``max_overlap``) and over the run
-        (``largest_overlap``)."""
+        histories). Also records the largest overlap beyond the contact gap,
+        relative to the contact radius, now (``max_overlap``) and over the
+        run (``largest_overlap``)."""
         F = np.zeros((bodies.n, 3))
         T = np.zeros((bodies.n, 3))
         self.max_overlap = 0.0
@@ -237,7 +237,8 @@ class BodyContact:
                 F[j] -= ft
                 T[i] += np.cross(-ri * normal, ft)
                 T[j] += np.cross(-rj * normal, ft)
-            self.max_overlap = max(self.max_overlap, overlap / min(ri, rj))
+            self.max_overlap = max(self.max_overlap,
+                                   (overlap - self.gap) / min(ri, rj))
 
     def _sphere_planes(self, bodies, F, T, dt, touching):
         if not self.planes:
@@ -263,7 +264,7 @@ class BodyContact:
                     F[i] += ft
                     T[i] += np.cross(-ri * nrm, ft)
                 self.max_overlap = max(self.max_overlap,
-                                       overlap[i] / self.radius[i])
+                                       (overlap[i] - self.gap) / ri)
 
     def _sphere_obstacle(self, k, obstacle, bodies, F, T, dt, touching):
         mat, other = self.material, obstacle.material
@@ -299,7 +300,8 @@ class BodyContact:
             obstacle.force[b] -= f
             obstacle.torque[b] -= np.cross(bodies.x[i] - ri * nrm -
                                            obstacle.bodies.x[b], f)
-            self.max_overlap = max(self.max_overlap, overlap / ri)
+            self.max_overlap = max(self.max_overlap,
+                                   (overlap - self.gap) / ri)
 
     def _points_on_planes(self, bodies, F, T):
         pa = bodies.members
@@ -317,4 +319,5 @@ class BodyContact:
                                  bodies.M[b], self.alpha_wall)
                 F[b] += fn * nrm
                 T[b] += np.cross(xm[k] - bodies.x[b], fn * nrm)
-                self.max_overlap = max(self.max_overlap, overlap[k] / rp)
+                self.max_overlap = max(self.max_overlap,
+                                       (overlap[k] - self.gap) / rp)
