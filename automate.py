@@ -595,11 +595,81 @@ class FastWaterEntry(ExampleRuns):
     figures = ('penetration.png',)
 
 
+
+class StirredTankStudy(PySPHProblem):
+    """Paper sections 6.6-6.7: the stirred-tank mixing study. Particle
+    density (1050, 1500, 2500 and a mixed 1050/2500 population), size
+    (radius ratio 1.2 between the blocks) and stirrer speed (1, 3, 5 m/s),
+    with the paddle and the impeller, to 11 s. Summary figure: final Lacey
+    index against stirrer speed for each population."""
+    speeds = (1, 3, 5)
+    populations = {'rho_1050': dict(density=1050),
+                   'rho_1500': dict(density=1500),
+                   'rho_2500': dict(density=2500),
+                   'mixed_1050_2500': dict(densities='1050,2500'),
+                   'size_ratio_1.2': dict(density=1050, size_ratio=1.2)}
+
+    def get_name(self):
+        return 'stirred_tank_study'
+
+    def _runs(self):
+        for stirrer in ('paddle', 'impeller'):
+            for pop, opts in self.populations.items():
+                if stirrer == 'impeller' and pop != 'rho_1050':
+                    continue
+                for v in self.speeds:
+                    yield '%s_%s_v%d' % (stirrer, pop, v), dict(
+                        stirrer=stirrer, speed=v, **opts)
+
+    def setup(self):
+        self.cases = [Simulation(self.input_path(name),
+                                 PY + 'stirred_tank_mixing.py', job_info=JOB,
+                                 **opts) for name, opts in self._runs()]
+
+    def run(self):
+        import shutil
+        self.make_output_dir()
+        final, rows = {}, []
+        for (name, opts), case in zip(self._runs(), self.cases):
+            res = results(case)
+            e = res['errors']
+            key = name.rsplit('_v', 1)[0]
+            final.setdefault(key, []).append((opts['speed'],
+                                              e['final_lacey_index']))
+            rows.append([name, res['status'], '%.0f' % res['run_time_s'],
+                         '%.0f' % (res['run_time_s'] /
+                                   max(res['parameters']['final_time'] or
+                                       11.0, 1e-9)),
+                         '%.3f' % e['final_lacey_index'],
+                         '%.2f' % e['final_suspended_fraction'],
+                         '%.2g' % e['largest_overlap_over_R'],
+                         '%.2g' % e['fluid_volume_change_rel']])
+            for fig in ('mixing.gif', 'mixing.png'):
+                if os.path.exists(case.input_path(fig)):
+                    shutil.copy(case.input_path(fig),
+                                self.output_path('%s_%s' % (name, fig)))
+        fig, ax = plt.subplots(figsize=(5, 4))
+        for key, points in final.items():
+            v, lacey = zip(*sorted(points))
+            ax.plot(v, lacey, 'o-', label=key)
+        ax.set_xlabel('stirrer speed [m/s]')
+        ax.set_ylabel('final Lacey mixing index')
+        ax.legend(fontsize=7)
+        fig.tight_layout()
+        fig.savefig(self.output_path('lacey_vs_speed.png'), dpi=200)
+        plt.close(fig)
+        write_table(self.output_path('table.md'),
+                    ['case', 'status', 'run time [s]',
+                     'wall time per simulated s', 'final Lacey',
+                     'suspended', 'max overlap / R', 'fluid volume change'],
+                    rows)
+
+
 PROBLEMS = [PoiseuilleProfile, PoiseuilleErrorVsRunTime, HydrostaticPressure,
             HydrostaticErrorVsRunTime, ChungOoiImpact, KharazObliqueImpact,
             DEMStability, CylinderWaterEntry, SettlingCylinder,
             TwoParticlesSettling, WedgeEntry, FloatingBody, CubeWaterEntry3D,
-            CoupledExtremeCases, FastWaterEntry]
+            CoupledExtremeCases, FastWaterEntry, StirredTankStudy]
 
 if __name__ == '__main__':
     automator = Automator(simulation_dir='outputs',
