@@ -7,7 +7,8 @@ above the water; it is started touching the surface with that speed.
 Water: rho = 1000, nu = 1e-6, no artificial viscosity (delta-SPH density
 diffusion only). The tank is 8 D wide and 4 D deep: the density-1000
 cylinder reaches 2.5 D by t = 0.16 s, and the published script's 0.3 m of
-water let the bottom feel it.
+water let the bottom feel it. The walls rise 4 D above the water, so that
+the splash of a fast entry (``--speed``) stays in the tank.
 
 Compared with the experiment (Greenhow & Lin), the BEM solution of Sun &
 Faltinsen (2006) and the delta-plus-SPH of Sun et al. (2018): penetration
@@ -110,7 +111,7 @@ class CylinderWaterEntry(SPHDEMApplication):
         """Still water (hydrostatic) and the tank's walls."""
         o = self.options
         fluid, wall = still_water_tank(
-            self.dx, WIDTH, DEPTH, DEPTH + D, o.hdx,
+            self.dx, WIDTH, DEPTH, DEPTH + 4 * D, o.hdx,
             wall_layers(self.scheme.get_kernel(), o.hdx), RHO0,
             self.scheme.c0, G)
         self.scheme.setup_properties([fluid, wall])
@@ -137,7 +138,7 @@ class CylinderWaterEntry(SPHDEMApplication):
         pad = 0.5 * dx      # more than half a spacing into a wall: escaped
         self.watchdog = Watchdog({
             'fluid': ((-pad, -pad), (WIDTH + pad, DEPTH + 20 * D)),
-            'bodies': ((0.0, 0.0), (WIDTH, DEPTH + D))})
+            'bodies': ((0.0, 0.0), (WIDTH, DEPTH + 4 * D))})
         return [fluid, wall, cylinder, self.bodies.array]
 
     def post_process(self, info_fname):

@@ -5,15 +5,19 @@ released at rest with its bottom on the free surface of a tank 6 B wide and
 0.3 m deep. It sinks in, heaves about its equilibrium and settles as its
 waves radiate away. Archimedes: the draft is ratio x height, 0.05 m.
 
-Measured: the draft over the last ``--average`` seconds, the level of the
-free surface (mean height of the top fluid particles more than B from the
-box, plus half a spacing) less the box's bottom, relative to Archimedes'.
+Measured over the last ``--average`` seconds, relative to Archimedes'
+draft d: the mean height of the box's centre against its rest height by
+Archimedes, H + d B / W - d + height / 2 (the water it displaces raises the
+level by d B / W), which averages out the heave; and the draft itself, the
+level of the free surface (mean height of the top fluid particles more than
+B from the box, plus half a spacing) less the box's bottom, which the
+tank's sloshing disturbs.
 
 The reference file ``floating_body/`` (Qiu et al. 2017) gives a vertical
 position against time, but its setup is not given there, so this example
 does not compare with it.
 
-    python examples/floating_body.py                 # B/dx = 10, 3 s
+    python examples/floating_body.py                 # B/dx = 10, 5 s
     python examples/floating_body.py --b-dx 20 --tf 4
 """
 
@@ -41,7 +45,7 @@ class FloatingBody(SPHDEMApplication):
                            help='Resolution B / dx.')
         group.add_argument('--ratio', type=float, default=0.5,
                            help='Body to water density ratio, below 1.')
-        group.add_argument('--average', type=float, default=1.0,
+        group.add_argument('--average', type=float, default=2.0,
                            help='Averaging time at the end of the run [s].')
         group.add_argument('--hdx', type=float, default=1.2,
                            help='Smoothing length over particle spacing.')
@@ -63,7 +67,7 @@ class FloatingBody(SPHDEMApplication):
                             nu=1e-6, alpha=0.1)
 
     def configure_scheme(self):
-        tf = self.options.final_time or 3.0
+        tf = self.options.final_time or 5.0
         self.scheme.configure_solver(
             tf=tf, pfreq=10**9, output_at_times=np.arange(0.1, tf, 0.1))
 
@@ -114,7 +118,11 @@ class FloatingBody(SPHDEMApplication):
         draft = level - bottom
         late = t_s >= t_s[-1] - o.average
         archimedes = o.ratio * HB
+        y_rest = DEPTH + archimedes * B / WIDTH - archimedes + 0.5 * HB
+        window = h['t'] >= h['t'][-1] - o.average
         errors = {
+            'rest_height_error_over_draft': abs(float(np.mean(
+                h['x'][window, 0, 1])) - y_rest) / archimedes,
             'draft_rel': abs(float(np.mean(draft[late])) / archimedes - 1.0),
             'heave_amplitude_over_draft': float(
                 0.5 * np.ptp(draft[late]) / archimedes),

@@ -39,10 +39,11 @@ import os
 
 import numpy as np
 
-from sph_dem.analysis import BodyHistory, load_output, output_files
+from sph_dem.analysis import (BodyHistory, fluid_inside_body, load_output,
+                              output_files)
 from sph_dem.app import SPHDEMApplication
 from sph_dem.body_contact import BodyContact, Obstacle
-from sph_dem.geometry import (disk_mass_properties, particle_array,
+from sph_dem.geometry import (disk_mass_properties, particle_array, shrunk,
                               solid_body, still_water_tank, surface_normals)
 from sph_dem.materials import Material
 from sph_dem.mixing import (dispersion, lacey_index, segregation_index,
@@ -289,12 +290,17 @@ class StirredTankMixing(SPHDEMApplication):
         power = stirrer_power(st['F_fluid'] + st['F_disks'], st['T_fluid'],
                               st['v'], st['omega'])
         volume, mass = self.fluid_volume_and_mass()
+        inside, centre, _ = self.stirrer_shape()
         stability = {
             'largest_overlap_over_R': float(st['largest_overlap']),
             'fluid_volume_change_rel': float(np.max(np.abs(
                 volume / volume[0] - 1.0))),
             'fluid_mass_change_rel': float(np.max(np.abs(
                 mass / mass[0] - 1.0))),
+            'fluid_inside_stirrer': fluid_inside_body(
+                self.output_dir, self.fname,
+                shrunk(inside, 0.5 * self.dx, 2), tuple(centre) + (0.0,),
+                bodies='stirrer_body'),
         }
         errors = {'final_lacey_index': float(metrics['lacey'][-1]),
                   'final_suspended_fraction':

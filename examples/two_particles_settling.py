@@ -9,7 +9,14 @@ of the lower, catches it (kissing: their contact goes through the DEM model
 with a contact gap of one spacing) and they tumble apart.
 
 As in ``settling_cylinder.py`` the fluid has no gravity and the disks feel
-their weight less their buoyancy. Compared with the vertical velocities of
+their weight less their buoyancy.
+
+The density is in doubt: at the README's 1010 the disks settle at about
+0.016 m/s by 1 s (measured at D/dx = 10), a third of the references'
+0.047 m/s. That speed at Re = 94 needs a drag coefficient near 1.4, which
+a density difference of 10 % (``--density 1100``) gives and 1 % cannot
+(it would need C_d = 0.14). So the reference curves probably belong to a
+denser disk; check the paper. Compared with the vertical velocities of
 both disks from Hashemi et al. (2012) and Ng et al. (2021): RMS errors
 relative to the largest reference speed.
 
@@ -54,10 +61,16 @@ class TwoParticlesSettling(SPHDEMApplication):
                            help='Resolution D / dx.')
         group.add_argument('--hdx', type=float, default=1.2,
                            help='Smoothing length over particle spacing.')
+        group.add_argument('--density', type=float, default=RHO_B,
+                           help='Disk density [kg/m^3].')
 
     def consume_user_options(self):
         o = self.options
         require_positive('--d-dx', o.d_dx, 'Use e.g. 10 or 16.')
+        if o.density <= RHO_F:
+            raise ValueError('--density must exceed the fluid density %g '
+                             'for the disks to settle, got %r.'
+                             % (RHO_F, o.density))
         require_positive('--hdx', o.hdx)
         self.dx = D / o.d_dx
         self.scheme.configure(h0=o.hdx * self.dx)
@@ -95,20 +108,20 @@ class TwoParticlesSettling(SPHDEMApplication):
             coords[0].append(pts[0])
             coords[1].append(pts[1])
             ids.append(np.full(pts[0].size, k))
-            masses.append(disk_mass_properties(c, 0.5 * D, RHO_B, 2))
+            masses.append(disk_mass_properties(c, 0.5 * D, o.density, 2))
         disks = particle_array('disks', [np.concatenate(c) for c in coords],
                                dx, RHO_F, o.hdx, body_id=np.concatenate(ids))
         self.scheme.setup_properties([fluid, wall, disks])
         contact = BodyContact(
-            Material(1e7, 0.3, RHO_B), radius=[0.5 * D] * 2,
+            Material(1e7, 0.3, o.density), radius=[0.5 * D] * 2,
             planes=[PlaneWall((0, 0, 0), (0, 1, 0)),
                     PlaneWall((0, 0, 0), (1, 0, 0)),
                     PlaneWall((WIDTH, 0, 0), (-1, 0, 0))],
-            wall_material=Material(1e7, 0.3, RHO_B), restitution=0.5,
+            wall_material=Material(1e7, 0.3, o.density), restitution=0.5,
             wall_restitution=0.5, gap=dx, v_max=U_REF)
         self.bodies = self.scheme.make_rigid_bodies(
             disks, mass_properties=masses, contact=contact,
-            gravity=(0.0, -(1 - RHO_F / RHO_B) * G, 0.0))
+            gravity=(0.0, -(1 - RHO_F / o.density) * G, 0.0))
         self.recorded_bodies = self.bodies
         pad = 0.5 * dx
         self.watchdog = Watchdog({

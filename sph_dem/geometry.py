@@ -238,3 +238,20 @@ def surface_normals(inside, coords, dx):
     outer = size > 1e-12
     normal[outer] /= size[outer, None]
     return normal
+
+
+def shrunk(inside, margin, dim):
+    """``inside`` of a solid shrunk by about ``margin``: a point counts if
+    it and its neighbours ``margin`` away along the axes and diagonals are
+    all inside. Takes and returns ``inside(x, y[, z])`` functions."""
+    offsets = np.array(np.meshgrid(*[[-1, 0, 1]] * dim, indexing='ij')
+                       ).reshape(dim, -1).T
+
+    def test(*coords):
+        pts = np.c_[tuple(coords[:dim])]
+        ok = np.ones(len(pts), bool)
+        for off in offsets:
+            ok &= inside(*(pts + margin * off / max(1.0, np.linalg.norm(off))
+                           ).T)
+        return ok
+    return test
