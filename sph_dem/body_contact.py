@@ -144,7 +144,8 @@ class BodyContact:
 
     def time_step(self, bodies):
         """Hertz contact time of the lightest body against another (sphere
-        bodies) or a wall, at ``v_max``, over ``steps_per_contact``."""
+        bodies), a wall or an obstacle, at ``v_max``, over
+        ``steps_per_contact``."""
         mat = self.material
         m = bodies.M.min()
         times = []
@@ -156,10 +157,12 @@ class BodyContact:
                     0.5 * r, 0.5 * m, self.v_max))
         else:
             r = self.point_radius
-        if self.planes:
+        others = [self.wall_material] if self.planes else []
+        others += [o.material for o in self.obstacles]
+        for other in others:
             times.append(hertz_contact_time(
-                effective_modulus(mat.E, mat.nu, self.wall_material.E,
-                                  self.wall_material.nu), r, m, self.v_max))
+                effective_modulus(mat.E, mat.nu, other.E, other.nu), r, m,
+                self.v_max))
         return min(times) / self.steps_per_contact if times else np.inf
 
     def forces(self, bodies, dt=0.0):
@@ -190,14 +193,14 @@ class BodyContact:
         return hertz_normal_force(overlap, vn, kn,
                                   alpha * np.sqrt(m_star * kn))
 
-    def _tangential(self, key, normal, vc, fn, e_star_g, r_star, m_star,
+    def _tangential(self, key, normal, vc, fn, g_star, r_star, m_star,
                     beta_t, mu, overlap, dt, touching):
         """Mindlin force of the contact ``key`` (its history kept in
         ``self.history``), for the contact-point velocity ``vc``."""
         touching.add(key)
         h = self.history.setdefault(key, [[0.0], [0.0], [0.0]])
         vt = vc - (vc @ normal) * normal
-        kt = 8.0 * e_star_g * np.sqrt(r_star * overlap)
+        kt = 8.0 * g_star * np.sqrt(r_star * overlap)
         ft = [0.0, 0.0, 0.0]
         mindlin_tangential_force(h[0], h[1], h[2], 0, *normal, *vt, kt,
                                  beta_t * np.sqrt(m_star * kt), mu * fn, dt,
