@@ -31,6 +31,12 @@ water depth), the stirrer's force, torque and power, and the stability
 checks (largest contact overlap / R, fluid volume from density against the
 start, fluid mass); snapshots; ``mixing.gif``.
 
+Not yet validated. At D/dx = 5 and 3 m/s, alpha = 0.02 let fluid shoot up
+the side walls at the sound speed within 0.07 s. With alpha = 0.1 (the
+default) it ran through 0.15 s, but the fluid volume had drifted by 1.1 %
+and 13 fluid particles sat more than half a spacing inside the paddle's
+nominal outline.
+
     python examples/stirred_tank_mixing.py --tf 2        # small case
     python examples/stirred_tank_mixing.py --speed 5 --density 2500
 """
@@ -120,7 +126,7 @@ class StirredTankMixing(SPHDEMApplication):
     def create_scheme(self):
         return SPHDEMScheme(dim=2, fluids=['fluid'], walls=['wall'],
                             rigid_bodies=['disks', 'stirrer'], rho0=RHO0,
-                            c0=1.0, h0=1.0, nu=NU, alpha=0.02)
+                            c0=1.0, h0=1.0, nu=NU, alpha=0.1)
 
     def configure_scheme(self):
         o = self.options
