@@ -29,7 +29,7 @@ import numpy as np
 
 from sph_dem.analysis import BodyHistory, fluid_inside_body
 from sph_dem.app import SPHDEMApplication
-from sph_dem.geometry import (disk_mass_properties, particle_array,
+from sph_dem.geometry import (disk_mass_properties, particle_array, shrunk,
                               solid_body, still_water_tank)
 from sph_dem.body_contact import BodyContact
 from sph_dem.materials import Material
@@ -97,10 +97,10 @@ class BodyInStillWater(SPHDEMApplication):
         return 0.5 * WIDTH, (0.5 * SIDE + GAP * self.options.dx
                              if self.options.on_bottom else 0.5 * DEPTH)
 
-    def inside(self, x, y, margin=0.0):
-        """In the body at its start, ``margin`` in from its surface."""
+    def inside(self, x, y):
+        """In the body at its start."""
         cx, cy = self.centre()
-        half = 0.5 * SIDE - margin
+        half = 0.5 * SIDE
         if self.options.shape == 'square':
             return (np.abs(x - cx) < half) & (np.abs(y - cy) < half)
         return (x - cx) ** 2 + (y - cy) ** 2 < half ** 2
@@ -163,7 +163,7 @@ class BodyInStillWater(SPHDEMApplication):
             'final_height_over_D': float(x[-1, 1] / SIDE),
             'fluid_inside_body': fluid_inside_body(
                 self.output_dir, self.fname,
-                lambda x, y, z: self.inside(x, y, 0.5 * self.options.dx),
+                shrunk(self.inside, 0.5 * self.options.dx, 2),
                 self.centre() + (0.0,)),
             'buoyancy_rel': abs(np.mean(fy[late]) / buoyancy - 1.0),
             'drift_over_D': float(np.max(np.linalg.norm(

@@ -87,7 +87,9 @@ class CubeWaterEntry3D(SPHDEMApplication):
             return ((np.abs(x - c[0]) < 0.5 * SIDE) &
                     (np.abs(y - c[1]) < 0.5 * SIDE) &
                     (np.abs(z - c[2]) < 0.5 * SIDE))
-        fluid, wall = self.tank(dx, layers, inside)
+        fluid, wall = still_water_tank(dx, (LX, LZ), DEPTH, DEPTH + SIDE,
+                                       o.hdx, layers, RHO0, self.scheme.c0,
+                                       G, exclude=inside)
         xyz, mass = solid_body(inside, c - 0.5 * SIDE, c + 0.5 * SIDE, dx,
                                layers, RHO_B, origin=(0.0, 0.0, 0.0))
         cube = particle_array('cube', xyz, dx, RHO0, o.hdx,
@@ -111,13 +113,6 @@ class CubeWaterEntry3D(SPHDEMApplication):
             'fluid': ((-pad, -pad, -pad), (LX + pad, 3 * DEPTH, LZ + pad)),
             'bodies': ((0, 0, 0), (LX, DEPTH + SIDE, LZ))})
         return [fluid, wall, cube, self.bodies.array]
-
-    def tank(self, dx, layers, inside):
-        """Still water 150 x 140 mm in plan (x, z), y up."""
-        fluid, wall = still_water_tank(dx, (LX, LZ), DEPTH, DEPTH + SIDE,
-                                       self.options.hdx, layers, RHO0,
-                                       self.scheme.c0, G, exclude=inside)
-        return fluid, wall
 
     def post_process(self, info_fname):
         self.read_info(info_fname)

@@ -33,7 +33,7 @@ import numpy as np
 from sph_dem.analysis import (BodyHistory, fluid_inside_body, read_csv,
                               refdata_dir, rms)
 from sph_dem.app import SPHDEMApplication
-from sph_dem.geometry import (disk_mass_properties, particle_array,
+from sph_dem.geometry import (disk_mass_properties, particle_array, shrunk,
                               solid_body, still_water_tank)
 from sph_dem.scheme import SPHDEMScheme
 from sph_dem.validation import Watchdog, require_choice, require_positive
@@ -54,6 +54,14 @@ def reference(kind, density):
     x, y = read_csv(path)
     order = np.argsort(x)
     return x[order], y[order]
+
+
+START = (0.5 * WIDTH, DEPTH + 0.5 * D)     # centre, touching the water
+
+
+def in_cylinder(x, y):
+    """In the cylinder at its start."""
+    return (x - START[0]) ** 2 + (y - START[1]) ** 2 < 0.25 * D * D
 
 
 def free_fall_depth(t):
@@ -121,11 +129,8 @@ class CylinderWaterEntry(SPHDEMApplication):
         o, dx = self.options, self.dx
         layers = wall_layers(self.scheme.get_kernel(), o.hdx)
         fluid, wall = self.create_tank()
-        centre = np.array([0.5 * WIDTH, DEPTH + 0.5 * D])
-
-        def inside(x, y):
-            return (x - centre[0]) ** 2 + (y - centre[1]) ** 2 < 0.25 * D * D
-        xy, _ = solid_body(inside, centre - 0.5 * D, centre + 0.5 * D, dx,
+        centre = np.array(START)
+        xy, _ = solid_body(in_cylinder, centre - 0.5 * D, centre + 0.5 * D, dx,
                            layers, o.density, origin=(0.0, 0.0))
         cylinder = particle_array('cylinder', xy, dx, RHO0, o.hdx,
                                   body_id=np.zeros(xy[0].size, int))
@@ -152,12 +157,10 @@ class CylinderWaterEntry(SPHDEMApplication):
         used = physical & (x_exp <= tau[-1] + 1e-9)
         x_bem, y_bem = reference('BEM', o.density)
         bem = x_bem <= tau[-1]
-        c0 = (0.5 * WIDTH, DEPTH + 0.5 * D, 0.0)
         errors = {
             'fluid_inside_body': fluid_inside_body(
-                self.output_dir, self.fname, lambda x, y, z: (
-                    x - c0[0]) ** 2 + (y - c0[1]) ** 2 < (0.5 * (D - self.dx))
-                ** 2, c0),
+                self.output_dir, self.fname,
+                shrunk(in_cylinder, 0.5 * self.dx, 2), START + (0.0,)),
             'rms_experiment_over_D': rms(np.interp(x_exp[used], tau, depth) -
                                          y_exp[used]),
             'rms_bem_over_D': rms(np.interp(x_bem[bem], tau, depth) -

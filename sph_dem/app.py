@@ -47,14 +47,8 @@ class SPHDEMApplication(Application):
             self.watchdog(solver)
         if self.recorded_bodies is not None and \
                 solver.count % self.record_every == 0:
-            self._body_history().record(self.state_time(solver),
-                                        self.recorded_bodies)
-
-    def _body_history(self):
-        if getattr(self, 'body_history', None) is None:
-            self.body_history = BodyHistory()
-            self.body_history.record(0.0, self.recorded_bodies)
-        return self.body_history
+            self.body_history.record(self.state_time(solver),
+                                     self.recorded_bodies)
 
     @property
     def body_history_file(self):
@@ -62,9 +56,8 @@ class SPHDEMApplication(Application):
 
     def _save_body_history(self):
         if self.recorded_bodies is not None:
-            history = self._body_history()
-            history.record(self.solver.t, self.recorded_bodies)
-            history.save(self.body_history_file)
+            self.body_history.record(self.solver.t, self.recorded_bodies)
+            self.body_history.save(self.body_history_file)
 
     @staticmethod
     def state_time(solver):
@@ -74,6 +67,10 @@ class SPHDEMApplication(Application):
 
     def run(self, argv=None):
         self.setup(argv)
+        if self.recorded_bodies is not None:
+            # The initial state, before the first step.
+            self.body_history = BodyHistory()
+            self.body_history.record(self.solver.t, self.recorded_bodies)
         try:
             try:
                 self.solve()

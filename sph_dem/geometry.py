@@ -219,6 +219,13 @@ def still_water_tank(dx, width, depth, tank_height, hdx, layers, rho0, c0,
     return fluid, wall
 
 
+def _neighbour_offsets(dim):
+    """The 3^dim - 1 lattice offsets to the axis and diagonal neighbours."""
+    offsets = np.array(np.meshgrid(*[[-1, 0, 1]] * dim, indexing='ij')
+                       ).reshape(dim, -1).T
+    return offsets[np.any(offsets != 0, axis=1)]
+
+
 def surface_normals(inside, coords, dx):
     """Outward unit normals of the outer layer of a solid's lattice points
     (zero deeper in): the mean direction to the neighbouring lattice points
@@ -226,11 +233,8 @@ def surface_normals(inside, coords, dx):
     (n, 3) array."""
     dim = len(coords)
     pts = np.c_[tuple(coords)]
-    offsets = np.array(np.meshgrid(*[[-1, 0, 1]] * dim, indexing='ij')
-                       ).reshape(dim, -1).T
-    offsets = offsets[np.any(offsets != 0, axis=1)]
     normal = np.zeros((len(pts), 3))
-    for off in offsets:
+    for off in _neighbour_offsets(dim):
         out = ~inside(*(pts + off * dx).T)
         unit = off / np.linalg.norm(off)
         normal[out, :dim] += unit
@@ -244,14 +248,12 @@ def shrunk(inside, margin, dim):
     """``inside`` of a solid shrunk by about ``margin``: a point counts if
     it and its neighbours ``margin`` away along the axes and diagonals are
     all inside. Takes and returns ``inside(x, y[, z])`` functions."""
-    offsets = np.array(np.meshgrid(*[[-1, 0, 1]] * dim, indexing='ij')
-                       ).reshape(dim, -1).T
+    offsets = _neighbour_offsets(dim)
 
     def test(*coords):
         pts = np.c_[tuple(coords[:dim])]
-        ok = np.ones(len(pts), bool)
+        ok = inside(*pts.T)
         for off in offsets:
-            ok &= inside(*(pts + margin * off / max(1.0, np.linalg.norm(off))
-                           ).T)
+            ok &= inside(*(pts + margin * off / np.linalg.norm(off)).T)
         return ok
     return test

@@ -122,12 +122,22 @@ def test_solid_body_keeps_the_layers_the_kernel_sees():
     assert np.allclose(mass.centre, 0.0, atol=1e-15)
 
 
-def test_prescribed_motion_is_followed_and_its_force_recorded():
-    members = get_particle_array(name='b', x=np.array([-0.1, 0.1]),
-                                 y=np.zeros(2), m=np.ones(2), h=np.ones(2))
+def _members(name, body_id=None, **arrays):
+    """A member array for RigidBodies without a scheme: the given full
+    arrays, forces and body ids (all 0 unless given)."""
+    n = len(arrays['x'])
+    arrays = {k: np.asarray(v, float) for k, v in arrays.items()}
+    pa = get_particle_array(name=name, h=np.ones(n), **arrays)
     for prop in ('fx', 'fy', 'fz'):
-        members.add_property(prop)
-    members.add_property('body_id', type='int')
+        pa.add_property(prop)
+    pa.add_property('body_id', type='int')
+    if body_id is not None:
+        pa.body_id[:] = body_id
+    return pa
+
+
+def test_prescribed_motion_is_followed_and_its_force_recorded():
+    members = _members('b', x=[-0.1, 0.1], y=np.zeros(2), m=np.ones(2))
     bodies = RigidBodies(members, gravity=(0.0, -9.81, 0.0),
                          inertia=[np.diag([0.0, 0.02, 0.02])])
     bodies.prescribe(0, lambda t: ((2.0 * t, 0.0, 0.0), (0.0, 0.0, 3.0)))
@@ -205,15 +215,9 @@ def test_fixed_bodies_are_walls_without_rigid_body_integration():
 
 
 def _disk_bodies(centres, velocities, mass=2.0):
-    members = get_particle_array(
-        name='disks', x=np.array([c[0] for c in centres], float),
-        y=np.array([c[1] for c in centres], float), m=np.full(2, mass),
-        h=np.ones(2), u=np.array([v[0] for v in velocities], float),
-        v=np.array([v[1] for v in velocities], float))
-    for prop in ('fx', 'fy', 'fz'):
-        members.add_property(prop)
-    members.add_property('body_id', type='int')
-    members.body_id[:] = [0, 1]
+    (x, y), (u, v) = zip(*centres), zip(*velocities)
+    members = _members('disks', body_id=[0, 1], x=x, y=y, u=u, v=v,
+                       m=np.full(2, mass))
     return RigidBodies(members, inertia=[np.eye(3)] * 2)
 
 
@@ -295,11 +299,7 @@ def test_body_friction_turns_sliding_into_rolling():
     from sph_dem.materials import Material
     from sph_dem.scheme import PlaneWall
     R, m = 0.05, 1.0
-    members = get_particle_array(name='disk', x=np.zeros(1), y=np.full(1, R),
-                                 u=np.ones(1), m=np.full(1, m), h=np.ones(1))
-    for prop in ('fx', 'fy', 'fz'):
-        members.add_property(prop)
-    members.add_property('body_id', type='int')
+    members = _members('disk', x=[0.0], y=[R], u=[1.0], m=[m])
     bodies = RigidBodies(members, gravity=(0.0, -9.81, 0.0), inertia=[
         m * R * R * np.diag([0.25, 0.25, 0.5])])
     rubber = Material(1e7, 0.3, 1000.0)
@@ -335,15 +335,8 @@ def test_disk_comes_to_rest_on_an_obstacle_that_carries_its_weight():
         return (np.abs(x) < 0.2) & (np.abs(y + 0.03) < 0.03)
     xy, _ = solid_body(slab, (-0.2, -0.06), (0.2, 0.0), dx, 3, 1.0,
                        origin=(0.0, 0.0))
-    plate_pa = get_particle_array(name='plate', x=xy[0], y=xy[1],
-                                  m=np.ones(xy[0].size), h=np.ones(xy[0].size))
-    disk_pa = get_particle_array(name='disk', x=np.zeros(1),
-                                 y=np.full(1, R + 0.01), m=np.full(1, m),
-                                 h=np.ones(1))
-    for pa in (plate_pa, disk_pa):
-        for prop in ('fx', 'fy', 'fz'):
-            pa.add_property(prop)
-        pa.add_property('body_id', type='int')
+    plate_pa = _members('plate', x=xy[0], y=xy[1], m=np.ones(xy[0].size))
+    disk_pa = _members('disk', x=[0.0], y=[R + 0.01], m=[m])
     plate = RigidBodies(plate_pa, inertia=[np.eye(3)])
     plate.prescribe(0, lambda t: ((0, 0, 0), (0, 0, 0)))
     steel = Material(2e9, 0.3, 7800.0)
