@@ -140,6 +140,7 @@ class BodyContact:
         self.v_max = v_max
         self.steps_per_contact = steps_per_contact
         self.max_overlap = 0.0
+        self.max_depth = 0.0
         self.largest_overlap = 0.0
 
     def time_step(self, bodies):
@@ -174,6 +175,7 @@ class BodyContact:
         F = np.zeros((bodies.n, 3))
         T = np.zeros((bodies.n, 3))
         self.max_overlap = 0.0
+        self.max_depth = 0.0
         if self.radius is not None:
             touching = set()
             self._sphere_pairs(bodies, F, T, dt, touching)
@@ -187,6 +189,28 @@ class BodyContact:
             self._points_on_planes(bodies, F, T)
         self.largest_overlap = max(self.largest_overlap, self.max_overlap)
         return F, T
+
+    def _record(self, overlap, radius):
+        """Track the deepest contact, beyond the gap (``max_overlap``) and
+        from where contact begins (``max_depth``), relative to ``radius``."""
+        self.max_overlap = max(self.max_overlap, (overlap - self.gap) / radius)
+        self.max_depth = max(self.max_depth, overlap / radius)
+
+    def check_start(self, bodies, bound=0.01):
+        """Refuse a start in which bodies already press on each other, a
+        wall or an obstacle: surfaces closer than the contact ``gap`` by more
+        than ``bound`` times the radius would be thrown apart by the Hertz
+        force of that whole depth in the first step."""
+        self.forces(bodies, 0.0)
+        self.history = {}
+        if self.max_depth > bound:
+            raise ValueError(
+                'BodyContact: at the start two surfaces are %.3g radii inside '
+                'the contact gap (gap = %g m, bound %g radii), and the contact '
+                'force would throw them apart. Place the bodies (and walls, '
+                'obstacles) at least the gap apart.'
+                % (self.max_depth, self.gap, bound))
+        self.largest_overlap = 0.0
 
     def _hertz(self, overlap, vn, e_star, r_star, m_star, alpha):
         kn = 4.0 / 3.0 * e_star * np.sqrt(r_star)
@@ -240,8 +264,7 @@ class BodyContact:
                 F[j] -= ft
                 T[i] += np.cross(-ri * normal, ft)
                 T[j] += np.cross(-rj * normal, ft)
-            self.max_overlap = max(self.max_overlap,
-                                   (overlap - self.gap) / min(ri, rj))
+            self._record(overlap, min(ri, rj))
 
     def _sphere_planes(self, bodies, F, T, dt, touching):
         if not self.planes:
@@ -266,8 +289,7 @@ class BodyContact:
                         touching)
                     F[i] += ft
                     T[i] += np.cross(-ri * nrm, ft)
-                self.max_overlap = max(self.max_overlap,
-                                       (overlap[i] - self.gap) / ri)
+                self._record(overlap[i], ri)
 
     def _sphere_obstacle(self, k, obstacle, bodies, F, T, dt, touching):
         mat, other = self.material, obstacle.material
@@ -303,8 +325,7 @@ class BodyContact:
             obstacle.force[b] -= f
             obstacle.torque[b] -= np.cross(bodies.x[i] - ri * nrm -
                                            obstacle.bodies.x[b], f)
-            self.max_overlap = max(self.max_overlap,
-                                   (overlap - self.gap) / ri)
+            self._record(overlap, ri)
 
     def _points_on_planes(self, bodies, F, T):
         pa = bodies.members
@@ -322,5 +343,4 @@ class BodyContact:
                                  bodies.M[b], self.alpha_wall)
                 F[b] += fn * nrm
                 T[b] += np.cross(xm[k] - bodies.x[b], fn * nrm)
-                self.max_overlap = max(self.max_overlap,
-                                       (overlap[k] - self.gap) / rp)
+                self._record(overlap[k], rp)

@@ -175,6 +175,8 @@ class RigidBodies:
         self.array.set_output_arrays(list(BODY_OUTPUT))
         self.place_members()
         self.mirror()
+        if contact is not None:
+            contact.check_start(self)
 
     def _sum(self, values):
         """Per-body sums of an (N, 3) array of member values."""

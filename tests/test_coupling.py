@@ -244,6 +244,24 @@ def test_body_contact_is_hertz_with_damping():
     assert F[0, 1] == 0.0
 
 
+def test_bodies_starting_inside_the_contact_gap_are_refused():
+    """Disks placed 0.5 mm apart with a 1 mm contact gap would be thrown
+    apart by the Hertz force of the whole 0.5 mm in the first step."""
+    from sph_dem.body_contact import BodyContact
+    from sph_dem.materials import Material
+    glass = Material(5e9, 0.25, 2500.0)
+    bodies = _disk_bodies([(0.0, 0.2), (0.0205, 0.2)], [(0, 0), (0, 0)])
+    members = bodies.members
+
+    def contact():
+        return BodyContact(glass, radius=[0.01, 0.01], gap=1e-3)
+    with pytest.raises(ValueError, match='contact gap'):
+        RigidBodies(members, inertia=[np.eye(3)] * 2, contact=contact())
+    members.x[1] = 0.0211          # 0.1 mm beyond the gap: accepted
+    ok = RigidBodies(members, inertia=[np.eye(3)] * 2, contact=contact())
+    assert ok.contact.largest_overlap == 0.0
+
+
 def test_forced_wedge_slamming_force_lies_between_the_theories(run_example):
     """A wedge driven into water at 5.05 m/s: over 2-10 ms the slamming
     force lies between von Karman's (no pile-up) and Wagner's, as the
