@@ -7,8 +7,11 @@ above the water; it is started touching the surface with that speed.
 Water: rho = 1000, nu = 1e-6, no artificial viscosity (delta-SPH density
 diffusion only). The tank is 8 D wide and 4 D deep: the density-1000
 cylinder reaches 2.5 D by t = 0.16 s, and the published script's 0.3 m of
-water let the bottom feel it. The walls rise 4 D above the water, so that
-the splash of a fast entry (``--speed``) stays in the tank.
+water let the bottom feel it. The walls rise 4 D above the water at the
+benchmark speed, and by the square of the speed ratio more for a fast entry
+(``--speed``), as the splash's run-up on the walls goes as v^2 / g: at twice
+the speed the run-up reached the top of 4 D walls by t = 0.16 s, still
+rising at 2.3 m/s, and spilled over it.
 
 Compared with the experiment (Greenhow & Lin), the BEM solution of Sun &
 Faltinsen (2006) and the delta-plus-SPH of Sun et al. (2018): penetration
@@ -101,6 +104,8 @@ class CylinderWaterEntry(SPHDEMApplication):
         require_positive('--c0-factor', o.c0_factor)
         require_positive('--speed', o.speed)
         self.dx = D / o.d_dx
+        self.freeboard = self.dx * np.ceil(
+            4 * D * max(1.0, (o.speed / V0) ** 2) / self.dx - 1e-6)
         c0 = o.c0_factor * o.speed
         self.scheme.configure(c0=c0, h0=o.hdx * self.dx, u_max=o.speed,
                               gravity=(0.0, -G, 0.0))
@@ -119,7 +124,7 @@ class CylinderWaterEntry(SPHDEMApplication):
         """Still water (hydrostatic) and the tank's walls."""
         o = self.options
         fluid, wall = still_water_tank(
-            self.dx, WIDTH, DEPTH, DEPTH + 4 * D, o.hdx,
+            self.dx, WIDTH, DEPTH, DEPTH + self.freeboard, o.hdx,
             wall_layers(self.scheme.get_kernel(), o.hdx), RHO0,
             self.scheme.c0, G)
         self.scheme.setup_properties([fluid, wall])
@@ -142,8 +147,9 @@ class CylinderWaterEntry(SPHDEMApplication):
         self.recorded_bodies = self.bodies
         pad = 0.5 * dx      # more than half a spacing into a wall: escaped
         self.watchdog = Watchdog({
-            'fluid': ((-pad, -pad), (WIDTH + pad, DEPTH + 20 * D)),
-            'bodies': ((0.0, 0.0), (WIDTH, DEPTH + 4 * D))})
+            'fluid': ((-pad, -pad), (WIDTH + pad,
+                                     DEPTH + self.freeboard + 20 * D)),
+            'bodies': ((0.0, 0.0), (WIDTH, DEPTH + self.freeboard))})
         return [fluid, wall, cylinder, self.bodies.array]
 
     def post_process(self, info_fname):
