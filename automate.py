@@ -627,19 +627,27 @@ class StirredTankStudy(PySPHProblem):
                                  **opts) for name, opts in self._runs()]
 
     def run(self):
+        """Summary of the cases that have run (``-m`` runs a subset, e.g.
+        ``python automate.py StirredTankStudy -m '*paddle_rho_1050_*'``);
+        the table lists the others as not run."""
         import shutil
         self.make_output_dir()
         final, rows = {}, []
         for (name, opts), case in zip(self._runs(), self.cases):
+            if not os.path.exists(case.input_path('results.json')):
+                rows.append([name, 'not run'] + [''] * 6)
+                continue
             res = results(case)
+            if res['status'] != 'completed':
+                rows.append([name, res['status'], '%.0f' % res['run_time_s'],
+                             '', '', '', '', res.get('message', '')])
+                continue
             e = res['errors']
             key = name.rsplit('_v', 1)[0]
             final.setdefault(key, []).append((opts['speed'],
                                               e['final_lacey_index']))
             rows.append([name, res['status'], '%.0f' % res['run_time_s'],
-                         '%.0f' % (res['run_time_s'] /
-                                   max(res['parameters']['final_time'] or
-                                       11.0, 1e-9)),
+                         '%.0f' % (res['run_time_s'] / res['t_final']),
                          '%.3f' % e['final_lacey_index'],
                          '%.2f' % e['final_suspended_fraction'],
                          '%.2g' % e['largest_overlap_over_R'],

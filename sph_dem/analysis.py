@@ -143,18 +143,24 @@ def read_csv(path):
 def fluid_inside_body(output_dir, fname, inside, centre, body=0,
                       fluid='fluid', bodies='bodies'):
     """Largest number, over the output files, of fluid particles inside
-    rigid body number ``body``: ``inside(x, y, z)`` tests a point in the
-    body's initial placement (centre of mass ``centre``); each output's fluid
+    rigid body number ``body`` (:func:`count_inside_body`)."""
+    worst = 0
+    for path in output_files(output_dir, fname):
+        arrays, _ = load_output(path)
+        worst = max(worst, count_inside_body(arrays[fluid], arrays[bodies],
+                                             body, inside, centre))
+    return worst
+
+
+def count_inside_body(fluid, bodies, body, inside, centre):
+    """Number of particles of the array ``fluid`` inside rigid body number
+    ``body`` of the body array ``bodies``: ``inside(x, y, z)`` tests a point
+    in the body's initial placement (centre of mass ``centre``); the fluid
     is moved into that placement with the body's position and rotation
     matrix ``R``. Shrink ``inside`` by half a spacing: fluid particles sit
     that far from a wall."""
-    worst = 0
-    centre = np.asarray(centre, float)
-    for path in output_files(output_dir, fname):
-        arrays, _ = load_output(path)
-        f, b = arrays[fluid], arrays[bodies]
-        R = b.R[9 * body:9 * body + 9].reshape(3, 3)
-        rel = np.c_[f.x - b.x[body], f.y - b.y[body], f.z - b.z[body]] @ R
-        x = rel + centre
-        worst = max(worst, int(np.count_nonzero(inside(*x.T))))
-    return worst
+    R = bodies.R[9 * body:9 * body + 9].reshape(3, 3)
+    rel = np.c_[fluid.x - bodies.x[body], fluid.y - bodies.y[body],
+                fluid.z - bodies.z[body]] @ R
+    x = rel + np.asarray(centre, float)
+    return int(np.count_nonzero(inside(*x.T)))

@@ -23,6 +23,8 @@ import os
 
 os.environ.setdefault('OMP_WAIT_POLICY', 'PASSIVE')
 
+import numpy as np  # noqa: E402
+
 from pysph.solver.application import Application  # noqa: E402
 
 from .analysis import BodyHistory, run_summary, write_results  # noqa: E402
@@ -106,3 +108,215 @@ class SPHDEMApplication(Application):
     def save_results(self, errors, curves, **extra):
         return write_results(self.output_dir, self.case, self.parameters(),
                              self._summary(), errors, curves, **extra)
+
+
+class StirredTankApplication(SPHDEMApplication):
+    """What the stirred-tank examples (2D and 3D) share: particles (rigid
+    bodies with body-level contact) stirred by a prescribed stirrer.
+
+    ``create_particles`` of a subclass sets ``self.bodies`` (the particles'
+    :class:`~sph_dem.rigid_body.RigidBodies`, with its contact), and calls
+    :meth:`watch_stirrer` with the stirrer's bodies, its contact obstacle
+    and its shape. Then, during the run:
+
+    - every step, the largest contact overlap beyond the gap must stay
+      below ``--max-overlap`` times the radius;
+    - every ``FluidWatch.every`` steps, the fluid volume (from density)
+      within ``VOLUME_BOUND`` of the start and no fluid inside the stirrer
+      (:class:`sph_dem.validation.FluidWatch`);
+    - every ``record_every`` steps, the stirrer's position, velocity, the
+      fluid's force and torque on it and the particles' push on it, saved
+      as ``stirrer.npz``; :meth:`stirrer_series` reads them back with the
+      power.
+
+    A violation stops the run with a message, keeping the outputs.
+    """
+
+    VOLUME_BOUND = 0.01
+    MAX_OVERLAP = 0.01
+
+    def add_stirred_tank_options(self, group, speed=1.0):
+        group.add_argument('--speed', type=float, default=speed,
+                           help='Paddle speed or blade tip speed [m/s].')
+        group.add_argument('--density', type=float, default=1050.0,
+                           help='Particle density [kg/m^3].')
+        group.add_argument('--densities', default=None,
+                           help='Mixed population: densities of populations '
+                           '0 and 1, e.g. 1050,2500.')
+        group.add_argument('--hdx', type=float, default=1.2,
+                           help='Smoothing length over particle spacing.')
+        group.add_argument('--max-overlap', type=float,
+                           default=self.MAX_OVERLAP, dest='max_overlap',
+                           help='Stop when a contact overlaps by more than '
+                           'this fraction of the radius beyond the gap.')
+        group.add_argument('--single-rate', action='store_true',
+                           dest='single_rate', default=False,
+                           help='Step the whole scene at the contact time '
+                           'step instead of sub-stepping the contacts.')
+        group.add_argument('--n-frames', type=int, default=40,
+                           dest='n_frames', help='Outputs (and GIF frames).')
+
+    def consume_stirred_tank_options(self):
+        """Check the shared options; ``self.rho``: the two populations'
+        densities."""
+        from .validation import require_positive
+        o = self.options
+        require_positive('--speed', o.speed)
+        require_positive('--density', o.density)
+        require_positive('--hdx', o.hdx)
+        require_positive('--max-overlap', o.max_overlap)
+        if o.densities is None:
+            self.rho = (o.density, o.density)
+            return
+        try:
+            self.rho = tuple(float(r) for r in o.densities.split(','))
+        except ValueError:
+            self.rho = ()
+        if len(self.rho) != 2 or min(self.rho) <= 0:
+            raise ValueError('--densities must be two positive numbers, e.g. '
+                             '1050,2500, got %r.' % o.densities)
+
+    def watch_stirrer(self, fluid, stirrer, obstacle, inside, dim):
+        """Start the checks and records of the stirrer (body 0 of
+        ``stirrer``; ``inside(x, y[, z])`` its shape at the start)."""
+        from .geometry import shrunk
+        from .validation import FluidWatch
+        self.stirrer = stirrer
+        self.obstacle = obstacle
+        self.fluid_watch = FluidWatch(fluid, [(
+            stirrer, 0, shrunk(inside, 0.5 * self.dx, dim),
+            stirrer.x[0].copy())], volume_bound=self.VOLUME_BOUND)
+        self.stirrer_log = {k: [] for k in ('t', 'x', 'v', 'omega', 'F_fluid',
+                                            'T_fluid', 'F_particles',
+                                            'T_particles')}
+
+    def post_step(self, solver):
+        super().post_step(solver)
+        t = self.state_time(solver)
+        self.fluid_watch(solver, t)
+        overlap = self.bodies.contact.max_overlap
+        if overlap > self.options.max_overlap:
+            raise SimulationUnstable(
+                'a particle overlaps another particle, a wall or the stirrer '
+                'by %.1f %% of its radius beyond the contact gap at t = %.4g '
+                's (bound %g %%, --max-overlap).'
+                % (100 * overlap, t, 100 * self.options.max_overlap))
+        if solver.count % self.record_every == 0:
+            s, log = self.stirrer, self.stirrer_log
+            for key, value in (('t', t), ('x', s.x[0]), ('v', s.v[0]),
+                               ('omega', s.omega[0]),
+                               ('F_fluid', s.F_members[0]),
+                               ('T_fluid', s.T_members[0]),
+                               ('F_particles', self.obstacle.force[0]),
+                               ('T_particles', self.obstacle.torque[0])):
+                log[key].append(np.copy(value))
+
+    def _save_body_history(self):
+        super()._save_body_history()
+        if getattr(self, 'stirrer_log', None):
+            np.savez(os.path.join(self.output_dir, 'stirrer.npz'),
+                     largest_overlap=self.bodies.contact.largest_overlap,
+                     centre0=self.fluid_watch.inside[0][3],
+                     name=self.stirrer.array.name,
+                     **{k: np.asarray(v) for k, v in self.stirrer_log.items()})
+
+    def stirrer_series(self):
+        """The stirrer's records and the power it puts into fluid and
+        particles [W] (per unit depth in 2D)."""
+        from .stirrers import stirrer_power
+        st = dict(np.load(os.path.join(self.output_dir, 'stirrer.npz')))
+        st['power'] = stirrer_power(st['F_fluid'] + st['F_particles'],
+                                    st['T_fluid'] + st['T_particles'],
+                                    st['v'], st['omega'])
+        return st
+
+    def stability(self, inside, dim):
+        """Stability and conservation over the outputs: largest overlap
+        beyond the gap / R, largest change of fluid volume (from density)
+        and mass, most fluid particles inside the stirrer (``inside`` its
+        shape at the start)."""
+        from .analysis import fluid_inside_body, load_output, output_files
+        from .geometry import shrunk
+        volume, mass = [], []
+        for fname in output_files(self.output_dir, self.fname):
+            f = load_output(fname)[0]['fluid']
+            volume.append(np.sum(f.m / f.rho))
+            mass.append(np.sum(f.m))
+        volume, mass = np.array(volume), np.array(mass)
+        st = np.load(os.path.join(self.output_dir, 'stirrer.npz'))
+        return {
+            'largest_overlap_over_R': float(st['largest_overlap']),
+            'fluid_volume_change_rel': float(np.max(np.abs(
+                volume / volume[0] - 1.0))),
+            'fluid_mass_change_rel': float(np.max(np.abs(
+                mass / mass[0] - 1.0))),
+            'fluid_inside_stirrer': fluid_inside_body(
+                self.output_dir, self.fname,
+                shrunk(inside, 0.5 * self.dx, dim), st['centre0'],
+                bodies=str(st['name'])),
+        }
+
+    def save_stirred_tank_results(self, t, metrics, inside, dim, **extra):
+        """``results.json`` of a stirred-tank case: the metric time series
+        (:func:`sph_dem.mixing.mixing_series`), the stirrer's records and
+        power, the final mixing state and :meth:`stability` as named
+        numbers; and the figure ``mixing.png``. Returns the errors."""
+        st = self.stirrer_series()
+        errors = {'final_lacey_index': float(metrics['lacey'][-1]),
+                  'final_suspended_fraction': float(metrics['suspended'][-1]),
+                  'mean_power_W': float(np.mean(st['power'])),
+                  **self.stability(inside, dim)}
+        curves = {'mixing': {'t': t, **metrics},
+                  'stirrer': {'t': st['t'], 'x': st['x'], 'v': st['v'],
+                              'omega': st['omega'], 'power': st['power'],
+                              'F_fluid': st['F_fluid'],
+                              'F_particles': st['F_particles'],
+                              'T_fluid': st['T_fluid'],
+                              'T_particles': st['T_particles']}}
+        self.save_results(errors, curves, densities=list(self.rho),
+                          dx=self.dx, **extra)
+        import matplotlib
+        matplotlib.use('Agg')
+        import matplotlib.pyplot as plt
+        fig, (ax, ax_p) = plt.subplots(2, 1, figsize=(5, 5), sharex=True)
+        for key, label in (('lacey', 'Lacey index'),
+                           ('suspended', 'suspended fraction'),
+                           ('segregation', 'segregation')):
+            ax.plot(t, metrics[key], label=label)
+        ax.legend(fontsize=8)
+        ax_p.plot(st['t'], st['power'])
+        ax_p.set_ylabel('stirrer power [W%s]' % ('/m' if dim == 2 else ''))
+        ax_p.set_xlabel('t [s]')
+        fig.tight_layout()
+        fig.savefig(os.path.join(self.output_dir, 'mixing.png'), dpi=150)
+        plt.close(fig)
+        print('Stirred tank (%s m/s, rho %s):' % (self.options.speed,
+                                                  self.rho),
+              {k: v if v is None else '%.3g' % v for k, v in errors.items()})
+        return errors
+
+    def write_movie(self, draw, figsize, n_axes=1):
+        """``mixing.gif`` over the outputs, and snapshots at the start, the
+        middle and the end: ``draw(axes, arrays)`` draws one output."""
+        import matplotlib
+        matplotlib.use('Agg')
+        import matplotlib.pyplot as plt
+        from matplotlib.animation import PillowWriter
+        from .analysis import load_output, output_files
+        files = output_files(self.output_dir, self.fname)
+        fig, axes = plt.subplots(1, n_axes, figsize=figsize, squeeze=False)
+        axes = axes[0]
+        writer = PillowWriter(fps=8)
+        with writer.saving(fig, os.path.join(self.output_dir, 'mixing.gif'),
+                           dpi=80):
+            for k, fname in enumerate(files):
+                arrays, data = load_output(fname)
+                for ax in axes:
+                    ax.clear()
+                draw(axes, arrays)
+                fig.suptitle('t = %.2f s' % float(data['t']))
+                writer.grab_frame()
+                if k in (0, len(files) // 2, len(files) - 1):
+                    fig.savefig(os.path.join(
+                        self.output_dir, 'snapshot_%03d.png' % k), dpi=120)
+        plt.close(fig)

@@ -122,6 +122,31 @@ def lattice_inside(inside, lo, hi, dx):
     return [c[keep] for c in coords]
 
 
+def lattice_box(dx, centre, size):
+    """``(lo, hi)`` of the box of ``size`` about ``centre`` with its faces
+    moved to the nearest cell faces of the cell-centred lattice of spacing
+    ``dx`` through the origin (by at most half a spacing; the size is
+    rounded to whole cells). A body face on a row of fluid particle centres
+    would put fluid particles on top of the body's own."""
+    n = np.rint(np.asarray(size, float) / dx)
+    lo = dx * np.floor((np.asarray(centre, float) - 0.5 * n * dx) / dx +
+                       0.5 + 1e-9)
+    return lo, lo + n * dx
+
+
+def box_union(boxes):
+    """``inside(x, y[, z])`` of a union of boxes ``[(lo, hi), ...]``."""
+    def inside(*coords):
+        out = np.zeros(np.shape(coords[0]), dtype=bool)
+        for lo, hi in boxes:
+            box = np.ones(np.shape(coords[0]), dtype=bool)
+            for c, a, b in zip(coords, lo, hi):
+                box &= (c > a) & (c < b)
+            out |= box
+        return out
+    return inside
+
+
 def solid_body(inside, lo, hi, dx, layers, rho, origin=None):
     """Dummy particles and mass properties of a solid immersed body.
 

@@ -71,3 +71,24 @@ def segregation_index(positions, is_a, length):
     is_a = np.asarray(is_a, bool)
     gap = positions[is_a].mean(axis=0) - positions[~is_a].mean(axis=0)
     return float(np.linalg.norm(gap) / length)
+
+
+def mixing_series(positions, is_a, radius, lo, hi, cells, depth,
+                  clearance=0.1, floor=0.0, up=1):
+    """The metrics above for each record of ``positions`` (shape
+    ``(n_records, n, dim)``): Lacey index on ``cells`` over [lo, hi],
+    spreads and mean height (axis ``up``), suspended fraction and the
+    segregation of population A over ``depth``. Returns a dict of lists."""
+    series = {k: [] for k in ('lacey', 'std_x', 'std_y', 'std_z', 'mean_up',
+                              'suspended', 'segregation')}
+    dim = np.shape(positions)[-1]
+    for x in positions:
+        std, mean = dispersion(x)
+        series['lacey'].append(lacey_index(x, is_a, lo, hi, cells))
+        for k, axis in enumerate('xyz'[:dim]):
+            series['std_' + axis].append(float(std[k]))
+        series['mean_up'].append(float(mean[up]))
+        series['suspended'].append(suspended_fraction(
+            x[:, up], radius, floor, clearance))
+        series['segregation'].append(segregation_index(x, is_a, depth))
+    return {k: v for k, v in series.items() if v}

@@ -99,3 +99,51 @@ class Watchdog:
     def __call__(self, solver):
         if solver.count % self.every == 0:
             self.check(solver.particles, solver.t + solver.dt)
+
+
+class FluidWatch:
+    """Stops a run whose fluid volume drifts or whose fluid enters a body.
+
+    Every ``every`` steps: the fluid volume from density, sum of m / rho
+    over real particles, must stay within ``volume_bound`` of its start,
+    and no fluid particle may lie inside the bodies ``inside``: a list of
+    ``(rigid_bodies, body, inside, centre)`` as for
+    :func:`sph_dem.analysis.count_inside_body` (``rigid_bodies`` a
+    :class:`~sph_dem.rigid_body.RigidBodies`). Records the largest volume
+    change and count seen in ``volume_change`` and ``inside_count``.
+    """
+
+    def __init__(self, fluid, inside=(), volume_bound=0.01, every=50):
+        self.fluid = fluid
+        self.inside = list(inside)
+        self.volume_bound = volume_bound
+        self.every = every
+        self.volume0 = self.volume()
+        self.volume_change = 0.0
+        self.inside_count = 0
+
+    def volume(self):
+        f = self.fluid
+        real = f.tag == 0
+        return float(np.sum(f.m[real] / f.rho[real]))
+
+    def __call__(self, solver, t):
+        if solver.count % self.every:
+            return
+        from .analysis import count_inside_body
+        change = abs(self.volume() / self.volume0 - 1.0)
+        self.volume_change = max(self.volume_change, change)
+        if change > self.volume_bound:
+            raise SimulationUnstable(
+                'the fluid volume (from density) changed by %.2f %% at t = '
+                '%.4g s (bound %g %%): the fluid is being compressed; raise '
+                'the sound speed or lower the stirrer speed.'
+                % (100 * change, t, 100 * self.volume_bound))
+        for bodies, body, inside, centre in self.inside:
+            n = count_inside_body(self.fluid, bodies.array, body, inside,
+                                  centre)
+            self.inside_count = max(self.inside_count, n)
+            if n:
+                raise SimulationUnstable(
+                    '%d fluid particles inside body %d of %r at t = %.4g s.'
+                    % (n, body, bodies.array.name, t))

@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
-from sph_dem.mixing import (dispersion, lacey_index, segregation_index,
-                            suspended_fraction)
+from sph_dem.mixing import (dispersion, lacey_index, mixing_series,
+                            segregation_index, suspended_fraction)
 
 
 def _grid(n_side, per_cell, dim=2):
@@ -54,3 +54,20 @@ def test_dispersion_suspension_and_segregation():
     is_a = np.array([True, True, False, False])
     assert segregation_index(x, is_a, 0.9) == pytest.approx(1.0)
     assert segregation_index(x, [True, False, False, True], 0.9) == 0.0
+
+
+def test_mixing_series_follows_a_segregated_bed_lifted_into_a_mixture():
+    """Record 0: A resting in the left cell, B in the right (Lacey 0,
+    nothing suspended); record 1: both cells exactly half A, everything
+    lifted by 1 (all suspended). An ordered mixture beats a random one:
+    sigma^2 = 0 gives M = s0 / (s0 - s0 / 2) = 2 with 2 particles a cell."""
+    bed = np.array([[0.25, 0.1], [0.25, 0.1], [0.75, 0.1], [0.75, 0.1]])
+    mixed = bed[[0, 2, 1, 3]] + [0.0, 1.0]
+    is_a = np.array([True, True, False, False])
+    s = mixing_series(np.stack([bed, mixed]), is_a, 0.1, (0, 0), (1, 2),
+                      (2, 1), depth=1.0)
+    assert s['lacey'] == [0.0, pytest.approx(2.0)]
+    assert s['suspended'] == [0.0, 1.0]
+    assert s['mean_up'] == [pytest.approx(0.1), pytest.approx(1.1)]
+    assert s['segregation'] == [pytest.approx(0.5), 0.0]
+    assert 'std_z' not in s

@@ -1,0 +1,207 @@
+"""Spheres stirred by a bottom impeller in a box tank (3D; issue 5).
+
+Tank: water 0.2 m x 0.2 m in plan, 0.15 m deep, walls 0.2 m high. A
+four-bladed impeller (two crossed bars 0.14 m x 2 dx thick, 0.02 m tall,
+their bottom 0.01 m above the floor) turns about the vertical axis through
+the tank's centre at ``--speed`` tip speed, spun up over 0.3 s from 0.3 s
+(:class:`sph_dem.stirrers.RotatingImpeller`). 108 spheres of diameter
+D = 0.02 m start at rest in the water as a 6 x 6 x 3 block above the
+impeller, 0.1 D beyond the contact gap apart; population 0 is the half with
+x below the axis, population 1 the other (``--densities`` gives them
+different densities). Particles: E = 1e9 Pa, nu = 0.23, mu = 0.5; walls
+E = 69e9 Pa, nu = 0.3 (as in the 2D study). The spheres touch each other,
+the floor, the side walls and the impeller through DEM contact
+(:class:`sph_dem.body_contact.BodyContact`, contacts in sub-steps of the
+fluid step).
+
+Outputs as in ``stirred_tank_mixing.py``: ``results.json`` with the mixing
+metrics over time (Lacey index of the two populations on 4 x 3 x 4 cells
+over the water, spreads, mean height, suspended fraction, segregation),
+the impeller's torque and power, the stability checks (largest overlap,
+fluid volume and mass, fluid inside the impeller), ``mixing.png``,
+snapshots and ``mixing.gif`` (side and top views).
+
+The runs stop, keeping their outputs, on a NaN, a particle leaving the
+tank, an overlap beyond ``--max-overlap`` (1 % of R), a fluid volume
+change beyond 1 % or fluid inside the impeller.
+
+Cost: D/dx = 4 (dx = 5 mm) has about 70k particles; see docs/stability.md
+for the measured wall time per simulated second.
+
+    python examples/stirred_tank_3d.py --tf 0.1            # a short check
+    python examples/stirred_tank_3d.py --openmp            # 3 s, hours
+"""
+
+import numpy as np
+
+from sph_dem.analysis import BodyHistory
+from sph_dem.app import StirredTankApplication
+from sph_dem.body_contact import BodyContact, Obstacle
+from sph_dem.geometry import (box_union, disk_mass_properties, lattice_box,
+                              particle_array, solid_body, still_water_tank,
+                              surface_normals)
+from sph_dem.materials import Material
+from sph_dem.mixing import mixing_series
+from sph_dem.scheme import PlaneWall, SPHDEMScheme
+from sph_dem.stirrers import RotatingImpeller
+from sph_dem.validation import Watchdog, require_positive
+from sph_dem.walls import wall_layers
+
+RHO0, G, NU = 1000.0, 9.81, 1e-6
+D = 0.02
+LX = LZ = 0.2
+DEPTH, TANK_HEIGHT = 0.15, 0.2
+PARTICLE = dict(E=1e9, nu=0.23)
+WALL = Material(69e9, 0.3, 2700.0)
+MU = 0.5
+BLADE = (0.14, 0.02)              # span, height
+HUB_HEIGHT = 0.02                 # centre of the blades above the floor
+BLOCK = (6, 3, 6)                 # spheres along x, y, z
+LACEY = (4, 3, 4)
+
+
+class StirredTank3D(StirredTankApplication):
+    case = 'stirred_tank_3d'
+    record_every = 20
+
+    def add_user_options(self, group):
+        group.add_argument('--d-dx', type=float, default=4.0, dest='d_dx',
+                           help='Resolution D / dx.')
+        self.add_stirred_tank_options(group, speed=0.5)
+
+    def consume_user_options(self):
+        o = self.options
+        require_positive('--d-dx', o.d_dx, 'Use 4 (default) or more.')
+        self.consume_stirred_tank_options()
+        self.dx = D / o.d_dx
+        v_max = max(o.speed, np.sqrt(G * DEPTH))
+        self.scheme.configure(c0=10 * v_max, h0=o.hdx * self.dx, u_max=v_max,
+                              gravity=(0.0, -G, 0.0))
+
+    def create_scheme(self):
+        return SPHDEMScheme(dim=3, fluids=['fluid'], walls=['wall'],
+                            rigid_bodies=['spheres', 'impeller'], rho0=RHO0,
+                            c0=1.0, h0=1.0, nu=NU, alpha=0.1)
+
+    def configure_scheme(self):
+        tf = self.options.final_time or 3.0
+        self.scheme.configure_solver(
+            tf=tf, pfreq=10**9,
+            output_at_times=np.linspace(0, tf, self.options.n_frames + 1)[1:])
+
+    def sphere_centres(self):
+        """Centres of the block of spheres and their population."""
+        pitch = D + self.dx + 0.1 * D       # 0.1 D beyond the contact gap
+        axes = [(np.arange(n) - 0.5 * (n - 1)) * pitch for n in BLOCK]
+        x, y, z = np.meshgrid(*axes, indexing='ij')
+        bottom = HUB_HEIGHT + 0.5 * BLADE[1] + self.dx + 0.1 * D + 0.5 * D
+        centres = np.c_[x.ravel() + 0.5 * LX, y.ravel() - axes[1][0] + bottom,
+                        z.ravel() + 0.5 * LZ]
+        return centres, (centres[:, 0] > 0.5 * LX).astype(int)
+
+    def impeller_shape(self):
+        """inside(x, y, z) of the impeller (at rest) and its motion."""
+        span, height = BLADE
+        thick = 2 * self.dx
+        c = (0.5 * LX, HUB_HEIGHT, 0.5 * LZ)
+        inside = box_union([lattice_box(self.dx, c, (span, height, thick)),
+                            lattice_box(self.dx, c, (thick, height, span))])
+        motion = RotatingImpeller(self.options.speed / (0.5 * span),
+                                  axis=(0.0, 1.0, 0.0), start=0.3, ramp=0.3)
+        return inside, motion
+
+    def create_particles(self):
+        o, dx = self.options, self.dx
+        layers = wall_layers(self.scheme.get_kernel(), o.hdx)
+        centres, pop = self.sphere_centres()
+        r = 0.5 * D
+        imp_inside, motion = self.impeller_shape()
+
+        def solid(x, y, z):
+            out = imp_inside(x, y, z)
+            for xc, yc, zc in centres:
+                out |= (x - xc) ** 2 + (y - yc) ** 2 + (z - zc) ** 2 < r * r
+            return out
+        fluid, wall = still_water_tank(dx, (LX, LZ), DEPTH, TANK_HEIGHT,
+                                       o.hdx, layers, RHO0, self.scheme.c0,
+                                       G, exclude=solid)
+        coords, ids, masses = [[], [], []], [], []
+        for k, c in enumerate(centres):
+            pts, _ = solid_body(
+                lambda x, y, z, c=c: ((x - c[0]) ** 2 + (y - c[1]) ** 2 +
+                                      (z - c[2]) ** 2 < r * r),
+                c - r, c + r, dx, layers, 1.0, origin=c - 0.5 * dx)
+            for axis in range(3):
+                coords[axis].append(pts[axis])
+            ids.append(np.full(pts[0].size, k))
+            masses.append(disk_mass_properties(c, r, self.rho[pop[k]], 3))
+        spheres = particle_array('spheres', [np.concatenate(c)
+                                             for c in coords], dx, RHO0,
+                                 o.hdx, body_id=np.concatenate(ids))
+        span = 0.5 * BLADE[0] + dx
+        lo = np.array([0.5 * LX - span, 0.0, 0.5 * LZ - span])
+        hi = np.array([0.5 * LX + span, 2 * HUB_HEIGHT, 0.5 * LZ + span])
+        imp_xyz, imp_mass = solid_body(imp_inside, lo, hi, dx, layers,
+                                       7800.0, origin=(0.0, 0.0, 0.0))
+        impeller = particle_array('impeller', imp_xyz, dx, RHO0, o.hdx,
+                                  body_id=np.zeros(imp_xyz[0].size, int))
+        self.scheme.setup_properties([fluid, wall, spheres, impeller])
+        impeller_bodies = self.scheme.make_rigid_bodies(
+            impeller, name='impeller_body', mass_properties=[imp_mass])
+        impeller_bodies.prescribe(0, motion)
+        obstacle = Obstacle(impeller_bodies, surface_normals(
+            imp_inside, imp_xyz, dx), WALL, 0.5 * dx)
+        self.watch_stirrer(fluid, impeller_bodies, obstacle, imp_inside, 3)
+        planes = [PlaneWall((0, 0, 0), (0, 1, 0)),
+                  PlaneWall((0, 0, 0), (1, 0, 0)),
+                  PlaneWall((LX, 0, 0), (-1, 0, 0)),
+                  PlaneWall((0, 0, 0), (0, 0, 1)),
+                  PlaneWall((0, 0, LZ), (0, 0, -1))]
+        contact = BodyContact(
+            Material(PARTICLE['E'], PARTICLE['nu'], max(self.rho)),
+            radius=np.full(len(centres), r), planes=planes,
+            wall_material=WALL, restitution=0.5, wall_restitution=0.5,
+            friction=MU, wall_friction=MU, gap=dx, obstacles=[obstacle],
+            v_max=max(o.speed, 1.0))
+        self.bodies = self.scheme.make_rigid_bodies(
+            spheres, name='sphere_bodies', mass_properties=masses,
+            contact=contact, contact_substeps=not o.single_rate)
+        self.recorded_bodies = self.bodies
+        pad = 0.5 * dx
+        self.watchdog = Watchdog({
+            'fluid': ((-pad, -pad, -pad), (LX + pad, TANK_HEIGHT + 0.1,
+                                           LZ + pad)),
+            'sphere_bodies': ((0, 0, 0), (LX, TANK_HEIGHT, LZ))})
+        return [fluid, wall, spheres, impeller, self.bodies.array,
+                impeller_bodies.array]
+
+    def post_process(self, info_fname):
+        self.read_info(info_fname)
+        h = BodyHistory.load(self.body_history_file)
+        _, pop = self.sphere_centres()
+        metrics = mixing_series(h['x'], pop == 1, 0.5 * D, (0, 0, 0),
+                                (LX, DEPTH, LZ), LACEY, DEPTH,
+                                clearance=0.1 + 2 * self.dx / D)
+        errors = self.save_stirred_tank_results(
+            h['t'], metrics, self.impeller_shape()[0], 3)
+        colours = np.array(['tab:blue', 'tab:red'])[pop]
+
+        def draw(axes, arrays):
+            b, s = arrays['sphere_bodies'], arrays['impeller']
+            for ax, (u, v, label) in zip(axes, ((b.x, b.y, 'side'),
+                                               (b.x, b.z, 'top'))):
+                ax.scatter(u, v, s=10, c=colours)
+                ax.set_xlim(0, LX)
+                ax.set_ylim(0, LZ if label == 'top' else TANK_HEIGHT)
+                ax.set_aspect('equal')
+                ax.set_title(label, fontsize=8)
+            axes[0].plot(s.x, s.y, ',', color='k')
+            axes[1].plot(s.x, s.z, ',', color='k')
+            axes[0].axhline(DEPTH, color='0.6', lw=0.5)
+        self.write_movie(draw, (8, 4.5), n_axes=2)
+        return errors
+
+
+if __name__ == '__main__':
+    app = StirredTank3D()
+    app.run()
