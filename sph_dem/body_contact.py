@@ -50,10 +50,15 @@ class Obstacle:
     prescribed motion) for disk and sphere bodies to touch.
 
     ``normals`` are the members' outward normals in their initial placement
-    (:func:`sph_dem.geometry.surface_normals`; zero inside), ``material``
-    the obstacle's, ``point_radius`` half the member spacing: the surface
-    lies that far out from the outer members. A sphere touches the plane of
-    its nearest outer member, as if the obstacle were flat there.
+    (:func:`sph_dem.geometry.surface_normals`; zero inside: they pick the
+    outer members), ``material`` the obstacle's, ``point_radius`` half the
+    member spacing. The solid is the union of the members' lattice cells
+    (squares or cubes of side ``2 point_radius``, turning with the body); a
+    sphere touches the nearest point of the nearest outer cell, so a flat
+    face is flat and an edge or corner is sharp. (Touching the infinite
+    plane of the nearest member instead reached past the paddle's corners:
+    a disk below a moving paddle was found 60 % of its radius inside the
+    plane of the paddle's side face.)
     ``force`` and ``torque`` (about each obstacle body's centre) hold the
     spheres' push on the obstacle from the last evaluation."""
 
@@ -66,6 +71,22 @@ class Obstacle:
         self.point_radius = point_radius
         self.force = np.zeros((bodies.n, 3))
         self.torque = np.zeros((bodies.n, 3))
+
+    def nearest_cell(self, x, candidates, half):
+        """Distance from ``x`` to the nearest of the outer cells
+        ``candidates`` (indices into :meth:`surface`), that cell's index and
+        the unit normal from it to ``x``."""
+        b, pa = self.bodies, self.bodies.members
+        best = (np.inf, -1, None)
+        for p in candidates:
+            m = self.index[p]
+            R = b.R[b.bid[m]]
+            rel = R.T @ (x - np.array([pa.x[m], pa.y[m], pa.z[m]]))
+            gap = R @ (rel - np.clip(rel, -half, half))
+            d = np.linalg.norm(gap)
+            if d < best[0]:
+                best = (d, p, gap / d if d > 0.0 else None)
+        return best
 
     def surface(self):
         """Positions, outward normals, velocities and body numbers of the
@@ -295,18 +316,23 @@ class BodyContact:
         mat, other = self.material, obstacle.material
         e_star = effective_modulus(mat.E, mat.nu, other.E, other.nu)
         g_star = effective_shear_modulus(mat.E, mat.nu, other.E, other.nu)
-        xs, ns, vs, owner = obstacle.surface()
+        xs, _, vs, owner = obstacle.surface()
         obstacle.force[:] = 0.0
         obstacle.torque[:] = 0.0
-        reach = self.radius + self.gap + 2.0 * obstacle.point_radius
-        dist, near = cKDTree(xs).query(bodies.x, distance_upper_bound=float(
-            reach.max()))
+        half = obstacle.point_radius
+        reach = self.radius + self.gap + 2.0 * half
+        dim = 3 if np.any(xs[:, 2] != xs[0, 2]) else 2
+        dist, near = cKDTree(xs).query(
+            bodies.x, k=min(2 ** dim + 1, len(xs)),
+            distance_upper_bound=float(reach.max()))
+        dist, near = dist.reshape(len(bodies.x), -1), near.reshape(
+            len(bodies.x), -1)
         w = bodies.omega
-        for i in np.nonzero(np.isfinite(dist))[0]:
-            p, nrm = near[i], ns[near[i]]
-            height = (bodies.x[i] - xs[p]) @ nrm - obstacle.point_radius
+        for i in np.nonzero(np.isfinite(dist[:, 0]))[0]:
+            found = near[i][np.isfinite(dist[i])]
+            height, p, nrm = obstacle.nearest_cell(bodies.x[i], found, half)
             overlap = self.radius[i] + self.gap - height
-            if overlap <= 0.0 or height < -self.radius[i]:
+            if overlap <= 0.0 or height <= 0.0:
                 continue
             ri, mi = self.radius[i], bodies.M[i]
             vc = bodies.v[i] + np.cross(w[i], -ri * nrm) - vs[p]

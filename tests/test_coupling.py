@@ -378,3 +378,36 @@ def test_disk_comes_to_rest_on_an_obstacle_that_carries_its_weight():
     np.testing.assert_allclose(obstacle.force[0], [0, -m * 9.81, 0],
                                rtol=1e-3, atol=1e-6)
     assert abs(disk.v[0, 1]) < 1e-3
+
+
+def test_disk_at_a_corner_of_an_obstacle_is_pushed_from_the_corner():
+    """A disk below and beside the bottom corner of a paddle made of
+    particles touches the corner point: the force is the Hertz force of the
+    distance to the corner, along the line from the corner to the centre.
+    (The plane of the nearest member's face reached past the corner.)"""
+    from sph_dem.body_contact import BodyContact, Obstacle
+    from sph_dem.geometry import surface_normals
+    from sph_dem.materials import Material
+    dx, R = 0.01, 0.05
+
+    def paddle(x, y):
+        return (np.abs(x) < 0.02) & (y > 0.0) & (y < 0.2)
+    xy, _ = solid_body(paddle, (-0.02, 0.0), (0.02, 0.2), dx, 3, 1.0,
+                       origin=(0.0, 0.0))
+    plate = RigidBodies(_members('paddle', x=xy[0], y=xy[1],
+                                 m=np.ones(xy[0].size)), inertia=[np.eye(3)])
+    plate.prescribe(0, lambda t: ((0, 0, 0), (0, 0, 0)))
+    steel = Material(2e9, 0.3, 7800.0)
+    obstacle = Obstacle(plate, surface_normals(paddle, xy, dx), steel,
+                        0.5 * dx)
+    corner = np.array([0.02, 0.0])
+    centre = corner + 0.03 * np.array([1.0, -1.0])
+    disk = RigidBodies(_members('disk', x=[centre[0]], y=[centre[1]], m=[1.0]),
+                       inertia=[np.eye(3)])
+    contact = BodyContact(steel, radius=[R], obstacles=[obstacle])
+    F, _ = contact.forces(disk)
+    kn = 4.0 / 3.0 * (2e9 / (2 * (1 - 0.09))) * np.sqrt(R)
+    fn = kn * (R - 0.03 * np.sqrt(2.0)) ** 1.5
+    np.testing.assert_allclose(F[0], fn * np.array([1, -1, 0]) / np.sqrt(2),
+                               rtol=1e-9)
+    np.testing.assert_allclose(obstacle.force[0], -F[0], rtol=1e-12)
