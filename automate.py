@@ -497,13 +497,14 @@ class ExampleRuns(PySPHProblem):
     script = None
     runs = {}
     figures = ()
+    job = JOB
 
     def get_name(self):
         return self.name
 
     def setup(self):
         self.cases = [Simulation(self.input_path(case), PY + self.script,
-                                 job_info=JOB, **opts)
+                                 job_info=self.job, **opts)
                       for case, opts in self.runs.items()]
 
     def run(self):
@@ -584,16 +585,25 @@ class CoupledExtremeCases(ExampleRuns):
             for r, bottom in ((0.1, False), (10.0, False), (2.0, True))}
 
 
-
 class FastWaterEntry(ExampleRuns):
     """Cylinder entry at 2 and 3 times the benchmark speed, D/dx = 20
     (docs/stability.md): stable, no fluid inside the cylinder."""
     name = 'fast_water_entry'
     script = 'cylinder_water_entry.py'
-    runs = {'rho_%d_speed_%dx' % (rho, k): dict(density=rho, speed=k * 2.955)
+    runs = {'rho_%d_speed_%dx' % (rho, k): dict(density=rho, speed=k * 2.955,
+                                                floor_contact=None)
             for rho in (500, 1000) for k in (2, 3)}
     figures = ('penetration.png',)
 
+
+class StirredTank3D(ExampleRuns):
+    """108 spheres stirred by a bottom impeller in a box tank, 3D, to 3 s
+    on 2 threads (hours)."""
+    name = 'stirred_tank_3d'
+    script = 'stirred_tank_3d.py'
+    runs = {'impeller_d_dx_4': dict(openmp=None)}
+    job = dict(n_core=2, n_thread=2)
+    figures = ('mixing.png', 'mixing.gif', 'snapshot_040.png')
 
 
 class StirredTankStudy(PySPHProblem):
@@ -677,7 +687,8 @@ PROBLEMS = [PoiseuilleProfile, PoiseuilleErrorVsRunTime, HydrostaticPressure,
             HydrostaticErrorVsRunTime, ChungOoiImpact, KharazObliqueImpact,
             DEMStability, CylinderWaterEntry, SettlingCylinder,
             TwoParticlesSettling, WedgeEntry, FloatingBody, CubeWaterEntry3D,
-            CoupledExtremeCases, FastWaterEntry, StirredTankStudy]
+            CoupledExtremeCases, FastWaterEntry, StirredTankStudy,
+            StirredTank3D]
 
 if __name__ == '__main__':
     automator = Automator(simulation_dir='outputs',

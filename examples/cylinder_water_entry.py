@@ -22,7 +22,10 @@ would take the cylinder (digitising errors); they are left out of the
 error and listed in ``results.json``.
 
 ``--speed`` enters faster (the extreme cases; the errors against the
-references then mean nothing). ``fluid_inside_body`` counts, over the
+references then mean nothing); ``--floor-contact`` adds DEM contact with the
+tank floor (a PVC-like E = 3e9 Pa, two spacings' gap), which the benchmark
+does not need: at 3 times the speed a density-1000 cylinder reached the
+floor at 0.144 s and squeezed fluid through it. ``fluid_inside_body`` counts, over the
 outputs, the fluid particles more than half a spacing inside the cylinder.
 
     python examples/cylinder_water_entry.py                 # D/dx = 20, 500
@@ -36,9 +39,11 @@ import numpy as np
 from sph_dem.analysis import (BodyHistory, fluid_inside_body, read_csv,
                               refdata_dir, rms)
 from sph_dem.app import SPHDEMApplication
+from sph_dem.body_contact import BodyContact
 from sph_dem.geometry import (disk_mass_properties, particle_array, shrunk,
                               solid_body, still_water_tank)
-from sph_dem.scheme import SPHDEMScheme
+from sph_dem.materials import Material
+from sph_dem.scheme import PlaneWall, SPHDEMScheme
 from sph_dem.validation import Watchdog, require_choice, require_positive
 from sph_dem.walls import wall_layers
 
@@ -95,6 +100,10 @@ class CylinderWaterEntry(SPHDEMApplication):
         group.add_argument('--speed', type=float, default=V0,
                            help='Entry speed [m/s] (2.955 in the experiment; '
                            'faster for the extreme cases).')
+        group.add_argument('--floor-contact', action='store_true',
+                           dest='floor_contact', default=False,
+                           help='DEM contact of the cylinder with the tank '
+                           'floor (a fast, dense cylinder reaches it).')
 
     def consume_user_options(self):
         o = self.options
@@ -142,8 +151,14 @@ class CylinderWaterEntry(SPHDEMApplication):
         self.scheme.setup_properties([cylinder])
         cylinder.v[:] = -o.speed
         mass = disk_mass_properties(centre, 0.5 * D, o.density, 2)
-        self.bodies = self.scheme.make_rigid_bodies(cylinder,
-                                                    mass_properties=[mass])
+        contact = None
+        if o.floor_contact:
+            pvc = Material(3e9, 0.38, o.density)
+            contact = BodyContact(pvc, radius=[0.5 * D], planes=[PlaneWall(
+                (0, 0, 0), (0, 1, 0))], wall_material=pvc, restitution=0.5,
+                wall_restitution=0.5, gap=2 * dx, v_max=o.speed)
+        self.bodies = self.scheme.make_rigid_bodies(
+            cylinder, mass_properties=[mass], contact=contact)
         self.recorded_bodies = self.bodies
         pad = 0.5 * dx      # more than half a spacing into a wall: escaped
         self.watchdog = Watchdog({

@@ -49,3 +49,42 @@ def test_stirrer_power():
     # The fluid pushes back with -10 N on a paddle moving at +2 m/s: 20 W in.
     assert stirrer_power([-10.0, 0, 0], [0, 0, -1.0], [2.0, 0, 0],
                          [0, 0, 3.0]) == pytest.approx(23.0)
+
+
+def test_fluid_watch_stops_on_volume_drift_and_fluid_inside_the_stirrer():
+    """The run-time checks of the stirred tank: 1 % of fluid volume, and
+    no fluid particle inside the (turned, moved) stirrer."""
+    from types import SimpleNamespace
+
+    from pysph.base.utils import get_particle_array
+
+    from sph_dem.geometry import box_union
+    from sph_dem.rigid_body import RigidBodies
+    from sph_dem.validation import FluidWatch, SimulationUnstable
+    fluid = get_particle_array(name='fluid', x=[0.0, 0.0], y=[0.0, 1.0],
+                               m=[1.0, 1.0], rho=[1000.0, 1000.0])
+    members = get_particle_array(name='stirrer', x=[2.0, 2.1], y=[0.0, 0.0],
+                                 m=[1.0, 1.0])
+    members.add_property('body_id', type='int')
+    stirrer = RigidBodies(members, inertia=[np.eye(3)])
+    inside = box_union([((1.9, -0.1, -1.0), (2.2, 0.1, 1.0))])
+    watch = FluidWatch(fluid, [(stirrer, 0, inside, stirrer.x[0].copy())],
+                       every=10)
+    step = SimpleNamespace(count=10)
+    watch(step, 0.1)                      # nothing wrong
+    fluid.rho[:] = 1000.0 / 1.009         # volume +0.9 %
+    watch(step, 0.2)
+    assert watch.volume_change == pytest.approx(0.009)
+    fluid.rho[:] = 1000.0 / 1.011
+    with pytest.raises(SimulationUnstable, match='volume'):
+        watch(step, 0.3)
+    fluid.rho[:] = 1000.0
+    # The stirrer turned a quarter about z and moved up by 1: the point
+    # (2.05, 1.13) is inside it now, along its long side.
+    stirrer.array.R[:] = np.array([[0, -1, 0], [1, 0, 0], [0, 0, 1]],
+                                  float).ravel()
+    stirrer.array.y[0] += 1.0
+    fluid.x[1], fluid.y[1] = 2.05, 1.0 + 0.13   # inside only if turned
+    with pytest.raises(SimulationUnstable, match='1 fluid particles inside'):
+        watch(step, 0.4)
+    watch(SimpleNamespace(count=11), 0.5)  # not a checking step
