@@ -23,6 +23,8 @@ import numpy as np
 
 os.environ.setdefault('OMP_WAIT_POLICY', 'PASSIVE')
 
+from sph_dem.analysis import BodyHistory  # noqa: E402
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 
 
@@ -39,6 +41,7 @@ def run(module, tf, speed, single_rate):
     argv = ['-d', tempfile.mkdtemp(prefix='substeps_'), '--tf', str(tf),
             '--speed', str(speed), '--n-frames', '1']
     app.setup(argv + (['--single-rate'] if single_rate else []))
+    app.body_history = BodyHistory()
     start = time.perf_counter()
     app.solve()
     wall = time.perf_counter() - start

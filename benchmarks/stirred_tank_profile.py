@@ -33,6 +33,8 @@ import time
 
 os.environ.setdefault('OMP_WAIT_POLICY', 'PASSIVE')
 
+from sph_dem.analysis import BodyHistory  # noqa: E402
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 
 # Python-side functions of sph_dem, by what they do.
@@ -112,6 +114,7 @@ def main():
                str(args.speed), '--n-frames', '1'])
     dt = app.solver.dt
     app.solver.tf = args.steps * dt
+    app.body_history = BodyHistory()
     labels = group_labels(app.equations)
     profile = cProfile.Profile()
     start = time.perf_counter()

@@ -60,15 +60,17 @@ class FluidForceOnBody(Equation):
     (:class:`sph_dem.contact.DEMBodyForce`). Also sums the sensitivities
     :math:`\bar{\mathbf{x}}_d` and :math:`\mathbf{G}_d` of the implicit
     dummy acceleration (module docstring), with ``wij`` from
-    :class:`sph_dem.walls.AdamiWallState`.
+    :class:`sph_dem.walls.AdamiWallState`. With ``r0`` > 0, also the
+    reaction of :class:`sph_dem.walls.BoundaryRepulsion`.
     """
 
     def __init__(self, dest, sources, nu=0.0, alpha=0.0, c0=0.0,
-                 eta=VISCOUS_ETA):
+                 eta=VISCOUS_ETA, r0=0.0):
         self.nu = nu
         self.alpha = alpha
         self.c0 = c0
         self.eta = eta
+        self.r0 = r0
         super().__init__(dest, sources)
 
     def initialize(self, d_idx, d_xbar_x, d_xbar_y, d_xbar_z, d_gp_x,
@@ -83,7 +85,7 @@ class FluidForceOnBody(Equation):
     def loop(self, d_idx, s_idx, d_m, d_p, d_rho, d_ug, d_vg, d_wg, d_fx,
              d_fy, d_fz, d_wij, d_xbar_x, d_xbar_y, d_xbar_z, d_gp_x, d_gp_y,
              d_gp_z, s_m, s_p, s_rho, s_u, s_v, s_w, DWIJ, XIJ, VIJ, WIJ,
-             R2IJ, HIJ, RHOIJ1, EPS):
+             R2IJ, HIJ, RHOIJ1, EPS, RIJ):
         rhod = d_rho[d_idx]
         rhof = s_rho[s_idx]
         mdmf = d_m[d_idx] * s_m[s_idx]
@@ -111,3 +113,9 @@ class FluidForceOnBody(Equation):
             d_fx[d_idx] += visc * (s_u[s_idx] - d_ug[d_idx])
             d_fy[d_idx] += visc * (s_v[s_idx] - d_vg[d_idx])
             d_fz[d_idx] += visc * (s_w[s_idx] - d_wg[d_idx])
+        if RIJ < self.r0 and RIJ > 1e-12:
+            s = 1.0 - RIJ / self.r0
+            rep = s_m[s_idx] * self.c0 * self.c0 * s * s / (self.r0 * RIJ)
+            d_fx[d_idx] += rep * XIJ[0]
+            d_fy[d_idx] += rep * XIJ[1]
+            d_fz[d_idx] += rep * XIJ[2]

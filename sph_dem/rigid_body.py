@@ -358,10 +358,12 @@ class RigidBodies:
             return
         h = dt / self.substeps
         free = np.array([k is None for k in self.kinematics])
+        through_members = self.contact.radius is None
         for _ in range(self.substeps):
             self._contact_kick(0.5 * h, free)
             self._rotate_and_translate(h, iterations)
-            self.place_members()
+            if through_members:     # disks and spheres touch by centre
+                self.place_members()
             self.F_contact, self.T_contact = self.contact.forces(self, h)
             self._contact_kick(0.5 * h, free)
         self._contact_current = True

@@ -42,7 +42,7 @@ from .timestep import describe_time_step, fluid_time_step_limits
 from .validation import (require_choice, require_non_negative,
                          require_positive)
 from .rigid_body import RigidBodies
-from .walls import AdamiWallState
+from .walls import AdamiWallState, BoundaryRepulsion
 
 KERNELS = ('QuinticSpline', 'WendlandQuintic', 'CubicSpline')
 
@@ -160,6 +160,10 @@ class SPHDEMScheme(Scheme):
         Monaghan artificial viscosity coefficient; 0 drops the term.
     delta : float
         Density diffusion coefficient (delta-SPH); 0 drops the term.
+    repulsion : float
+        Range of the no-penetration safeguard against wall and body
+        particles over h (:class:`sph_dem.walls.BoundaryRepulsion`); 0
+        drops it.
     gravity : sequence of 3 floats
         Body force per unit mass [m/s^2]; all zero drops the term.
     u_max : float
@@ -178,7 +182,7 @@ class SPHDEMScheme(Scheme):
                  rho0=None,
                  c0=None, h0=None, nu=0.0, alpha=0.0, delta=0.1,
                  gravity=(0.0, 0.0, 0.0), u_max=None, kernel='QuinticSpline',
-                 contact=None):
+                 contact=None, repulsion=0.5):
         self.fluids = list(fluids)
         self.walls = list(walls)
         self.spheres = list(spheres)
@@ -192,6 +196,7 @@ class SPHDEMScheme(Scheme):
         self.u_max = u_max
         self.kernel = kernel
         self.contact = contact
+        self.repulsion = repulsion
         self.rigid_bodies = list(rigid_bodies)
         self.bodies = []
         self.solver = None
@@ -217,6 +222,9 @@ class SPHDEMScheme(Scheme):
                              'artificial viscosity off.')
         require_non_negative('delta', self.delta, 'Use 0 to switch the '
                              'density diffusion off, 0.1 is usual.')
+        require_non_negative('repulsion', self.repulsion, 'Use 0 to switch '
+                             'the no-penetration safeguard off, 0.5 is '
+                             'the default.')
         require_choice('kernel', self.kernel, KERNELS)
         if len(self.gravity) != 3:
             raise ValueError('gravity must have 3 components, got %r'
@@ -375,7 +383,8 @@ class SPHDEMScheme(Scheme):
                 if self.fluids:
                     eqs.append(FluidForceOnBody(
                         dest=b, sources=self.fluids, nu=self.nu,
-                        alpha=self.alpha, c0=self.c0))
+                        alpha=self.alpha, c0=self.c0,
+                        r0=self.repulsion * self.h0))
                 if self.spheres:
                     eqs.append(HertzSurfaceReaction(
                         dest=b, sources=self.spheres, dim=self.dim,
@@ -399,6 +408,10 @@ class SPHDEMScheme(Scheme):
                 if boundaries:
                     eqs.append(LaminarViscosityGhost(
                         dest=f, sources=boundaries, nu=self.nu))
+            if boundaries and self.repulsion > 0.0:
+                eqs.append(BoundaryRepulsion(
+                    dest=f, sources=boundaries, c0=self.c0,
+                    r0=self.repulsion * self.h0))
             if any(self.gravity):
                 gx, gy, gz = self.gravity
                 eqs.append(BodyForce(dest=f, sources=None, gx=gx, gy=gy,

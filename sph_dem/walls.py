@@ -78,6 +78,44 @@ class AdamiWallState(Equation):
         d_rho[d_idx] = self.rho0 * (d_p[d_idx] / self.K + 1.0)
 
 
+class BoundaryRepulsion(Equation):
+    r"""No-penetration safeguard of fluid particles against wall and body
+    particles closer than :math:`r_0` (ours; not in the paper):
+
+    .. math::
+        \frac{d\mathbf{v}_a}{dt} \mathrel{+}= \sum_{w:\,r_{aw} < r_0}
+        \frac{c_0^2}{r_0}\left(1 - \frac{r_{aw}}{r_0}\right)^2
+        \frac{\mathbf{x}_{aw}}{r_{aw}}
+
+    Adami's extrapolated pressure pushes fluid out of a wall only where the
+    fluid's pressure is positive. Where it is about zero or negative, at a
+    free surface meeting a wall or in the wake of a fast body, nothing
+    stops fluid particles creeping into the wall: at 2-3 times the entry
+    speed two particles sat 0.5-0.74 spacings inside the cylinder on its
+    lee side, a paddle moving at 3 m/s took one into its trailing corner,
+    and the 3D cube entry stopped on two particles crept into the side
+    walls at the contact line. With :math:`r_0 = h/2` (0.6 spacings at
+    h = 1.2 dx) the force is zero for fluid particles on their lattice
+    spacing from the wall and acts only on a particle already closer than
+    that; its stiffness :math:`2c_0^2/r_0^2` keeps it stable at the
+    acoustic time step. :class:`sph_dem.coupling.FluidForceOnBody` gives
+    bodies its reaction.
+    """
+
+    def __init__(self, dest, sources, c0, r0):
+        self.c0sq = c0 * c0
+        self.r0 = r0
+        super().__init__(dest, sources)
+
+    def loop(self, d_idx, s_idx, d_au, d_av, d_aw, XIJ, RIJ):
+        if RIJ < self.r0 and RIJ > 1e-12:
+            s = 1.0 - RIJ / self.r0
+            f = self.c0sq * s * s / (self.r0 * RIJ)
+            d_au[d_idx] += f * XIJ[0]
+            d_av[d_idx] += f * XIJ[1]
+            d_aw[d_idx] += f * XIJ[2]
+
+
 def wall_layers(kernel, hdx):
     """Number of ghost layers that cover the kernel support: at least 3.
 

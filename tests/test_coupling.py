@@ -15,11 +15,13 @@ from sph_dem.fluid import (LaminarViscosityGhost, MonaghanArtificialViscosity,
                            PressureGradient, VISCOUS_ETA)
 from sph_dem.geometry import solid_body
 from sph_dem.integrator import KickDriftKickIntegrator, RigidBodyKDKIntegrator
+from sph_dem.walls import BoundaryRepulsion
 from sph_dem.rigid_body import RigidBodies
 from sph_dem.scheme import (FLUID_PROPS, IMMERSED_PROPS, MEMBER_PROPS,
                             SPHDEMScheme)
 
 H, NU, ALPHA, C0 = 0.1, 1e-3, 0.2, 20.0
+R0 = 0.5 * H        # one member-fluid pair is closer: the repulsion acts
 KERNEL = QuinticSpline(dim=2)
 FLUID = dict(x=[0.05, -0.04, 0.02], y=[0.03, 0.05, -0.07],
              u=[-0.3, 0.2, 0.0], v=[0.1, -0.1, 0.4],
@@ -49,9 +51,10 @@ def evaluated():
         Group([PressureGradient('fluid', ['member']),
                MonaghanArtificialViscosity('fluid', ['member'], alpha=ALPHA,
                                            c0=C0),
-               LaminarViscosityGhost('fluid', ['member'], nu=NU)]),
+               LaminarViscosityGhost('fluid', ['member'], nu=NU),
+               BoundaryRepulsion('fluid', ['member'], c0=C0, r0=R0)]),
         Group([FluidForceOnBody('member', ['fluid'], nu=NU, alpha=ALPHA,
-                                c0=C0)]),
+                                c0=C0, r0=R0)]),
     ]
     SPHEvaluator([fluid, member], groups, dim=2, kernel=KERNEL).evaluate()
     return fluid, member
@@ -82,6 +85,7 @@ def test_fluid_force_on_body_is_equal_and_opposite(evaluated):
 
 def test_fluid_force_on_body_by_hand(evaluated):
     _, member = evaluated
+    assert sum(r < R0 for *_, r, _, _ in _pairs()) == 1
     force = np.zeros((2, 3))
     xbar, gp = np.zeros((2, 3)), np.zeros((2, 3))
     for d, f, xdf, r, w, dw in _pairs():
@@ -99,6 +103,8 @@ def test_fluid_force_on_body_by_hand(evaluated):
         vf = np.array([FLUID['u'][f], FLUID['v'][f], 0.0])
         force[d] -= (md * mf * 4 * NU * (xdf @ dw) / ((rd + rf) * (
             r * r + VISCOUS_ETA * H * H))) * (vf - ghost)
+        if r < R0:
+            force[d] += mf * C0 ** 2 * (1 - r / R0) ** 2 / R0 * xdf / r
         xbar[d] += rf * xdf * w / MEMBER['wij'][d]
         gp[d] -= md * mf * dw / rd ** 2
     np.testing.assert_allclose(np.c_[member.fx, member.fy], force[:, :2],

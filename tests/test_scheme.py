@@ -40,7 +40,8 @@ def test_full_scene_has_every_term_in_its_stage():
         'ContinuityEquation': {0}, 'DensityDiffusion': {0},
         'LinearEOS': {1}, 'AdamiWallState': {1}, 'PressureGradient': {1},
         'MonaghanArtificialViscosity': {1}, 'LaminarViscosity': {1},
-        'LaminarViscosityGhost': {1}, 'BodyForce': {1}}
+        'LaminarViscosityGhost': {1}, 'BoundaryRepulsion': {1},
+        'BodyForce': {1}}
     walls = [r for r in rows if r[2] == 'AdamiWallState']
     assert walls == [(1, 1, 'AdamiWallState', 'wall', ('fluid',))]
 
