@@ -42,11 +42,12 @@ def run(module, tf, speed, single_rate):
             '--speed', str(speed), '--n-frames', '1']
     app.setup(argv + (['--single-rate'] if single_rate else []))
     app.body_history = BodyHistory()
+    dt = app.solver.dt          # the last step is cut to end at tf
     start = time.perf_counter()
     app.solve()
     wall = time.perf_counter() - start
     b = app.bodies
-    return dict(wall=wall, steps=app.solver.count, dt=app.solver.dt,
+    return dict(wall=wall, steps=app.solver.count, dt=dt,
                 substeps=b.substeps, x=b.x.copy(), v=b.v.copy(),
                 overlap=b.contact.largest_overlap)
 
