@@ -169,9 +169,9 @@ class StirredTank3D(StirredTankApplication):
         self.recorded_bodies = self.bodies
         pad = 0.5 * dx
         self.watchdog = Watchdog({
-            'fluid': ((-pad, -pad, -pad), (LX + pad, TANK_HEIGHT + 0.1,
+            'fluid': ((-pad, -pad, -pad), (LX + pad, 10 * TANK_HEIGHT,
                                            LZ + pad)),
-            'sphere_bodies': ((0, 0, 0), (LX, TANK_HEIGHT, LZ))})
+            'sphere_bodies': ((0, 0, 0), (LX, 10 * TANK_HEIGHT, LZ))})
         return [fluid, wall, spheres, impeller, self.bodies.array,
                 impeller_bodies.array]
 

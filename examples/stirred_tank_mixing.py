@@ -208,10 +208,13 @@ class StirredTankMixing(StirredTankApplication):
             disks, name='disk_bodies', mass_properties=masses,
             contact=contact, contact_substeps=not o.single_rate)
         self.recorded_bodies = self.bodies
+        # Splash may rise above the walls (at 3 m/s a jet ran up the right
+        # wall past its top, 3 depths high, at 4.6 m/s) and fall back: only
+        # the sides and the floor bound the tank.
         pad = 0.5 * dx
         self.watchdog = Watchdog({
-            'fluid': ((-pad, -pad), (WIDTH + pad, 3 * DEPTH)),
-            'disk_bodies': ((0, 0), (WIDTH, 3 * DEPTH))})
+            'fluid': ((-pad, -pad), (WIDTH + pad, 20 * DEPTH)),
+            'disk_bodies': ((0, 0), (WIDTH, 20 * DEPTH))})
         return [fluid, wall, disks, stirrer, self.bodies.array,
                 self.stirrer.array]
 
