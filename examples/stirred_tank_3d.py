@@ -33,6 +33,7 @@ for the measured wall time per simulated second.
 """
 
 import numpy as np
+from scipy.spatial import cKDTree
 
 from sph_dem.analysis import BodyHistory
 from sph_dem.app import StirredTankApplication
@@ -138,6 +139,13 @@ class StirredTank3D(StirredTankApplication):
         spheres = particle_array('spheres', [np.concatenate(c)
                                              for c in coords], dx, RHO0,
                                  o.hdx, body_id=np.concatenate(ids))
+        # The spheres' lattices go through their centres, not the fluid's:
+        # fluid points just outside a sphere can lie a fraction of a spacing
+        # from its outer dummy particles, where the no-penetration safeguard
+        # would throw them off. Leave out fluid nearer than 0.75 dx.
+        near, _ = cKDTree(np.c_[tuple(np.concatenate(c) for c in coords)]
+                          ).query(np.c_[fluid.x, fluid.y, fluid.z])
+        fluid.remove_particles(np.nonzero(near < 0.75 * dx)[0])
         span = 0.5 * BLADE[0] + dx
         lo = np.array([0.5 * LX - span, 0.0, 0.5 * LZ - span])
         hi = np.array([0.5 * LX + span, 2 * HUB_HEIGHT, 0.5 * LZ + span])
