@@ -25,8 +25,9 @@ The runs stop, keeping their outputs, on a NaN, a particle leaving the
 tank, an overlap beyond ``--max-overlap`` (1 % of R), a fluid volume
 change beyond 1 % or fluid inside the impeller.
 
-Cost: D/dx = 4 (dx = 5 mm) has about 70k particles; see docs/stability.md
-for the measured wall time per simulated second.
+Cost: D/dx = 4 (dx = 5 mm) has 84k particles and 28 contact sub-steps a
+step; about 1.8 h per simulated second on one thread (docs/stirred_tank.md;
+only a 0.03 s check has been run).
 
     python examples/stirred_tank_3d.py --tf 0.1            # a short check
     python examples/stirred_tank_3d.py --openmp            # 3 s, hours

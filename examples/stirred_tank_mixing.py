@@ -36,11 +36,11 @@ water depth), the stirrer's force, torque and power, and the stability
 checks (largest contact overlap / R, fluid volume from density against the
 start, fluid mass); snapshots; ``mixing.gif``.
 
-Not yet validated. At D/dx = 5 and 3 m/s, alpha = 0.02 let fluid shoot up
-the side walls at the sound speed within 0.07 s. With alpha = 0.1 (the
-default) it ran through 0.15 s, but the fluid volume had drifted by 1.1 %
-and 13 fluid particles sat more than half a spacing inside the paddle's
-nominal outline.
+The run stops, keeping its outputs, on a NaN, a particle leaving the tank
+(splash may rise above the walls and fall back), an overlap beyond
+``--max-overlap`` (1 % of R), a fluid volume change beyond 1 % or fluid
+inside the stirrer (:class:`sph_dem.app.StirredTankApplication`).
+Measured cases, cost and the fixes that made them run: docs/stirred_tank.md.
 
     python examples/stirred_tank_mixing.py --tf 2        # small case
     python examples/stirred_tank_mixing.py --speed 5 --density 2500
