@@ -610,8 +610,9 @@ class StirredTankStudy(PySPHProblem):
     """Paper sections 6.6-6.7: the stirred-tank mixing study. Particle
     density (1050, 1500, 2500 and a mixed 1050/2500 population), size
     (radius ratio 1.2 between the blocks) and stirrer speed (1, 3, 5 m/s),
-    with the paddle and the impeller, to 11 s. Summary figure: final Lacey
-    index against stirrer speed for each population."""
+    with the paddle and the impeller, to 11 s. Summary figure: the Lacey
+    index (mean over the last quarter of the run) against stirrer speed for
+    each population."""
     speeds = (1, 3, 5)
     populations = {'rho_1050': dict(density=1050),
                    'rho_1500': dict(density=1500),
@@ -645,20 +646,21 @@ class StirredTankStudy(PySPHProblem):
         final, rows = {}, []
         for (name, opts), case in zip(self._runs(), self.cases):
             if not os.path.exists(case.input_path('results.json')):
-                rows.append([name, 'not run'] + [''] * 6)
+                rows.append([name, 'not run'] + [''] * 7)
                 continue
             res = results(case)
             if res['status'] != 'completed':
                 rows.append([name, res['status'], '%.0f' % res['run_time_s'],
-                             '', '', '', '', res.get('message', '')])
+                             '', '', '', '', '', res.get('message', '')])
                 continue
             e = res['errors']
             key = name.rsplit('_v', 1)[0]
-            final.setdefault(key, []).append((opts['speed'],
-                                              e['final_lacey_index']))
+            final.setdefault(key, []).append((opts['speed'], e.get(
+                'mean_lacey_last_quarter', e['final_lacey_index'])))
             rows.append([name, res['status'], '%.0f' % res['run_time_s'],
                          '%.0f' % (res['run_time_s'] / res['t_final']),
                          '%.3f' % e['final_lacey_index'],
+                         '%.3f' % e.get('mean_lacey_last_quarter', np.nan),
                          '%.2f' % e['final_suspended_fraction'],
                          '%.2g' % e['largest_overlap_over_R'],
                          '%.2g' % e['fluid_volume_change_rel']])
@@ -671,7 +673,7 @@ class StirredTankStudy(PySPHProblem):
             v, lacey = zip(*sorted(points))
             ax.plot(v, lacey, 'o-', label=key)
         ax.set_xlabel('stirrer speed [m/s]')
-        ax.set_ylabel('final Lacey mixing index')
+        ax.set_ylabel('Lacey index, mean over the last quarter')
         ax.legend(fontsize=7)
         fig.tight_layout()
         fig.savefig(self.output_path('lacey_vs_speed.png'), dpi=200)
@@ -679,7 +681,8 @@ class StirredTankStudy(PySPHProblem):
         write_table(self.output_path('table.md'),
                     ['case', 'status', 'run time [s]',
                      'wall time per simulated s', 'final Lacey',
-                     'suspended', 'max overlap / R', 'fluid volume change'],
+                     'Lacey, last quarter', 'suspended', 'max overlap / R',
+                     'fluid volume change'],
                     rows)
 
 

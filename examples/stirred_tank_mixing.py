@@ -31,8 +31,8 @@ Study axes: ``--density`` (both populations) or ``--densities A,B``
 Outputs: PySPH files; ``results.json`` with the time series of the mixing
 metrics (:mod:`sph_dem.mixing`: Lacey index of the two populations,
 spreads, centre height, suspended fraction,
-segregation; the Lacey grid is 10 x 6 cells over the tank up to twice the
-water depth), the stirrer's force, torque and power, and the stability
+segregation; the Lacey grid is 10 x 8 cells over the tank up to twice the
+height of the interface between the populations at the start), the stirrer's force, torque and power, and the stability
 checks (largest contact overlap / R, fluid volume from density against the
 start, fluid mass); snapshots; ``mixing.gif``.
 
@@ -71,9 +71,12 @@ MU = 0.5
 COLUMNS = (9 * D, 15 * D, 21 * D)
 PADDLE = (D, 0.75)
 BLADE = (0.9, D)
-# Lacey cells over the tank up to twice the water depth (where the disks
-# start): 0.33 m x 0.55 m, about 3 x 5 disk diameters.
-LACEY = (10, 6)
+# Lacey cells: 10 across the tank and 8 up to twice the height of the
+# interface between the two populations at the start, so that the start reads
+# as segregated (M = 0): 0.33 m x 0.53 m, about 3 x 5 disk diameters. With 54
+# disks, 2-3 to an occupied cell, the index jumps by up to 0.3 between
+# outputs; results.json also gives its mean over the last quarter of the run.
+LACEY = (10, 8)
 
 
 class StirredTankMixing(StirredTankApplication):
@@ -119,11 +122,18 @@ class StirredTankMixing(StirredTankApplication):
         r0 = 0.5 * D
         return r0, r0 * self.options.size_ratio
 
+    def gap(self):
+        return 0.1 * D + self.dx    # 0.1 D beyond the contact gap
+
+    def interface_height(self):
+        """Height of the boundary between the blocks at the start."""
+        return DEPTH + 0.5 * D + 3 * (2 * self.radii()[0] + self.gap())
+
     def disk_centres(self):
         """Centres and population (0 lower, 1 upper) of the 54 disks."""
         r0, r1 = self.radii()
         centres, population = [], []
-        gap = 0.1 * D + self.dx     # 0.1 D beyond the contact gap
+        gap = self.gap()
         for xc in COLUMNS:
             y = DEPTH + 0.5 * D
             for pop, r in ((0, r0), (1, r1)):
@@ -225,8 +235,8 @@ class StirredTankMixing(StirredTankApplication):
         _, pop = self.disk_centres()
         radius = np.where(pop == 0, *self.radii())
         metrics = mixing_series(
-            h['x'][:, :, :2], pop == 1, radius, (0, 0), (WIDTH, 2 * DEPTH),
-            LACEY, DEPTH, clearance=0.1 + self.dx / radius.min())
+            h['x'][:, :, :2], pop == 1, radius, (0, 0),
+            (WIDTH, 2 * self.interface_height()), LACEY, DEPTH, clearance=0.1 + self.dx / radius.min())
         errors = self.save_stirred_tank_results(
             h['t'], metrics, self.stirrer_shape()[0], 2)
         colours = np.array(['tab:blue', 'tab:red'])[pop]

@@ -262,7 +262,10 @@ class StirredTankApplication(SPHDEMApplication):
         power, the final mixing state and :meth:`stability` as named
         numbers; and the figure ``mixing.png``. Returns the errors."""
         st = self.stirrer_series()
+        last = np.asarray(t) >= 0.75 * t[-1]
         errors = {'final_lacey_index': float(metrics['lacey'][-1]),
+                  'mean_lacey_last_quarter': float(np.mean(
+                      np.asarray(metrics['lacey'])[last])),
                   'final_suspended_fraction': float(metrics['suspended'][-1]),
                   'mean_power_W': float(np.mean(st['power'])),
                   **self.stability(inside, dim)}
