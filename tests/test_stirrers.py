@@ -88,3 +88,21 @@ def test_fluid_watch_stops_on_volume_drift_and_fluid_inside_the_stirrer():
     with pytest.raises(SimulationUnstable, match='1 fluid particles inside'):
         watch(step, 0.4)
     watch(SimpleNamespace(count=11), 0.5)  # not a checking step
+
+
+def test_stirrer_faces_move_onto_fluid_cell_faces():
+    """The paddle of the 2D study at D/dx = 5 (dx = 0.022 m): 0.11 m wide
+    about x = 0.33 m would put its faces on fluid particle centres (12.5 dx
+    and 17.5 dx); the faces move to 13 dx and 18 dx, and the 0.75 m height
+    rounds to 34 cells. No lattice centre lies on a face."""
+    from sph_dem.geometry import box_union, lattice_box
+    dx = 0.022
+    lo, hi = lattice_box(dx, (0.33, 1.65), (0.11, 0.75))
+    np.testing.assert_allclose(lo / dx, [13.0, 58.0], atol=1e-9)
+    np.testing.assert_allclose(hi / dx, [18.0, 92.0], atol=1e-9)
+    centres = (np.arange(0, 150) + 0.5) * dx
+    x, y = np.meshgrid(centres, centres[:100], indexing='ij')
+    inside = box_union([(lo, hi)])(x.ravel(), y.ravel())
+    assert inside.sum() == 5 * 34
+    assert box_union([(lo, hi), (lo + dx, hi + dx)])(
+        np.array([hi[0] + 0.5 * dx]), np.array([lo[1] + 1.5 * dx]))[0]
