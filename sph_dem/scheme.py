@@ -163,7 +163,8 @@ class SPHDEMScheme(Scheme):
     repulsion : float
         Range of the no-penetration safeguard against wall and body
         particles over h (:class:`sph_dem.walls.BoundaryRepulsion`); 0
-        drops it.
+        drops it. The default, 0.75 spacings at h = 1.2 dx, reaches a fluid
+        particle at the wall face between two wall particles.
     gravity : sequence of 3 floats
         Body force per unit mass [m/s^2]; all zero drops the term.
     u_max : float
@@ -182,7 +183,7 @@ class SPHDEMScheme(Scheme):
                  rho0=None,
                  c0=None, h0=None, nu=0.0, alpha=0.0, delta=0.1,
                  gravity=(0.0, 0.0, 0.0), u_max=None, kernel='QuinticSpline',
-                 contact=None, repulsion=0.5):
+                 contact=None, repulsion=0.625):
         self.fluids = list(fluids)
         self.walls = list(walls)
         self.spheres = list(spheres)
@@ -223,7 +224,7 @@ class SPHDEMScheme(Scheme):
         require_non_negative('delta', self.delta, 'Use 0 to switch the '
                              'density diffusion off, 0.1 is usual.')
         require_non_negative('repulsion', self.repulsion, 'Use 0 to switch '
-                             'the no-penetration safeguard off, 0.5 is '
+                             'the no-penetration safeguard off, 0.625 is '
                              'the default.')
         require_choice('kernel', self.kernel, KERNELS)
         if len(self.gravity) != 3:

@@ -94,11 +94,15 @@ class BoundaryRepulsion(Equation):
     speed two particles sat 0.5-0.74 spacings inside the cylinder on its
     lee side, a paddle moving at 3 m/s took one into its trailing corner,
     and the 3D cube entry stopped on two particles crept into the side
-    walls at the contact line. With :math:`r_0 = h/2` (0.6 spacings at
-    h = 1.2 dx) the force is zero for fluid particles on their lattice
-    spacing from the wall and acts only on a particle already closer than
-    that; its stiffness :math:`2c_0^2/r_0^2` keeps it stable at the
-    acoustic time step. :class:`sph_dem.coupling.FluidForceOnBody` gives
+    walls at the contact line. With the scheme's :math:`r_0 = 0.625 h`
+    (0.75 spacings at h = 1.2 dx) the force is zero for fluid particles on
+    their lattice spacing from the wall (1 dx or more from every wall
+    particle) and begins for a particle at the wall's face between two wall
+    particles (0.71 dx from both). With :math:`r_0 = h/2` it began only
+    inside the face, where two wall particles' pushes along the wall cancel:
+    a film running down a wall at 3 m/s paddle speed put a particle on the
+    first wall layer's line at 2.8 s. The stiffness
+    :math:`2c_0^2/r_0^2` keeps it stable at the acoustic time step. :class:`sph_dem.coupling.FluidForceOnBody` gives
     bodies its reaction.
     """
 
