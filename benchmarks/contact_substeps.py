@@ -14,7 +14,6 @@ the speed-up, and how far the disks' final positions and velocities differ
 """
 
 import argparse
-import importlib.util
 import os
 import tempfile
 import time
@@ -23,17 +22,9 @@ import numpy as np
 
 os.environ.setdefault('OMP_WAIT_POLICY', 'PASSIVE')
 
+from examples_loader import load_example  # noqa: E402
+
 from sph_dem.analysis import BodyHistory  # noqa: E402
-
-HERE = os.path.dirname(os.path.abspath(__file__))
-
-
-def _example():
-    path = os.path.join(HERE, '..', 'examples', 'stirred_tank_mixing.py')
-    spec = importlib.util.spec_from_file_location('stirred', path)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
 
 
 def run(module, tf, speed, single_rate):
@@ -57,7 +48,7 @@ def main():
     parser.add_argument('--tf', type=float, default=0.4)
     parser.add_argument('--speed', type=float, default=3.0)
     args = parser.parse_args()
-    module = _example()
+    module = load_example('stirred_tank_mixing.py')
     sub = run(module, args.tf, args.speed, single_rate=False)
     single = run(module, args.tf, args.speed, single_rate=True)
     D = module.D

@@ -13,27 +13,18 @@ excluded (PySPH caches kernels).
 """
 
 import argparse
-import importlib.util
 import os
 import tempfile
 import time
 
 os.environ.setdefault('OMP_WAIT_POLICY', 'PASSIVE')
 
+from examples_loader import load_example  # noqa: E402
+
 from sph_dem.scheme import SPHDEMScheme  # noqa: E402
 
-HERE = os.path.dirname(os.path.abspath(__file__))
 
-
-def _example():
-    path = os.path.join(HERE, '..', 'examples', 'cylinder_water_entry.py')
-    spec = importlib.util.spec_from_file_location('entry', path)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
-ENTRY = _example()
+ENTRY = load_example('cylinder_water_entry.py')
 
 
 class FluidOnly(ENTRY.CylinderWaterEntry):

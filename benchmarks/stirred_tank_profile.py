@@ -25,7 +25,6 @@ particle count and the step do not change during a run.
 import argparse
 import cProfile
 import csv
-import importlib.util
 import os
 import pstats
 import tempfile
@@ -33,9 +32,9 @@ import time
 
 os.environ.setdefault('OMP_WAIT_POLICY', 'PASSIVE')
 
-from sph_dem.analysis import BodyHistory  # noqa: E402
+from examples_loader import load_example  # noqa: E402
 
-HERE = os.path.dirname(os.path.abspath(__file__))
+from sph_dem.analysis import BodyHistory  # noqa: E402
 
 # Python-side functions of sph_dem, by what they do.
 PYTHON_PARTS = {
@@ -51,14 +50,6 @@ GROUP_LABELS = (('ContinuityEquation', 'fluid continuity'),
                 ('PressureGradient', 'fluid momentum'),
                 ('FluidForceOnBody', 'fluid force on bodies'),
                 ('LinearEOS', 'equation of state'))
-
-
-def _example():
-    path = os.path.join(HERE, '..', 'examples', 'stirred_tank_mixing.py')
-    spec = importlib.util.spec_from_file_location('stirred', path)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
 
 
 def group_labels(equations):
@@ -107,7 +98,7 @@ def main():
     parser.add_argument('--stirrer', default='paddle')
     parser.add_argument('--speed', type=float, default=3.0)
     args = parser.parse_args()
-    module = _example()
+    module = load_example('stirred_tank_mixing.py')
     out = tempfile.mkdtemp(prefix='stirred_profile_')
     app = module.StirredTankMixing()
     app.setup(['-d', out, '--stirrer', args.stirrer, '--speed',

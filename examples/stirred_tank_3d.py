@@ -38,11 +38,10 @@ from scipy.spatial import cKDTree
 
 from sph_dem.analysis import BodyHistory
 from sph_dem.app import StirredTankApplication
-from sph_dem.body_contact import BodyContact, Obstacle
+from sph_dem.body_contact import Obstacle
 from sph_dem.geometry import (box_union, disk_mass_properties, lattice_box,
                               particle_array, solid_body, still_water_tank,
                               surface_normals)
-from sph_dem.materials import Material
 from sph_dem.mixing import mixing_series
 from sph_dem.scheme import PlaneWall, SPHDEMScheme
 from sph_dem.stirrers import RotatingImpeller
@@ -53,9 +52,6 @@ RHO0, G, NU = 1000.0, 9.81, 1e-6
 D = 0.02
 LX = LZ = 0.2
 DEPTH, TANK_HEIGHT = 0.15, 0.2
-PARTICLE = dict(E=1e9, nu=0.23)
-WALL = Material(69e9, 0.3, 2700.0)
-MU = 0.5
 BLADE = (0.14, 0.02)              # span, height
 HUB_HEIGHT = 0.02                 # centre of the blades above the floor
 BLOCK = (6, 3, 6)                 # spheres along x, y, z
@@ -159,23 +155,16 @@ class StirredTank3D(StirredTankApplication):
             impeller, name='impeller_body', mass_properties=[imp_mass])
         impeller_bodies.prescribe(0, motion)
         obstacle = Obstacle(impeller_bodies, surface_normals(
-            imp_inside, imp_xyz, dx), WALL, 0.5 * dx)
+            imp_inside, imp_xyz, dx), self.wall_material(), 0.5 * dx)
         self.watch_stirrer(fluid, impeller_bodies, obstacle, imp_inside, 3)
         planes = [PlaneWall((0, 0, 0), (0, 1, 0)),
                   PlaneWall((0, 0, 0), (1, 0, 0)),
                   PlaneWall((LX, 0, 0), (-1, 0, 0)),
                   PlaneWall((0, 0, 0), (0, 0, 1)),
                   PlaneWall((0, 0, LZ), (0, 0, -1))]
-        contact = BodyContact(
-            Material(PARTICLE['E'], PARTICLE['nu'], max(self.rho)),
-            radius=np.full(len(centres), r), planes=planes,
-            wall_material=WALL, restitution=0.5, wall_restitution=0.5,
-            friction=MU, wall_friction=MU, gap=dx, obstacles=[obstacle],
-            v_max=max(o.speed, 1.0))
-        self.bodies = self.scheme.make_rigid_bodies(
-            spheres, name='sphere_bodies', mass_properties=masses,
-            contact=contact, contact_substeps=not o.single_rate)
-        self.recorded_bodies = self.bodies
+        self.make_particle_bodies(spheres, 'sphere_bodies', masses,
+                                  np.full(len(centres), r), planes,
+                                  v_max=max(o.speed, 1.0))
         pad = 0.5 * dx
         self.watchdog = Watchdog({
             'fluid': ((-pad, -pad, -pad), (LX + pad, 10 * TANK_HEIGHT,

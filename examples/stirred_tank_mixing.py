@@ -50,11 +50,10 @@ import numpy as np
 
 from sph_dem.analysis import BodyHistory
 from sph_dem.app import StirredTankApplication
-from sph_dem.body_contact import BodyContact, Obstacle
+from sph_dem.body_contact import Obstacle
 from sph_dem.geometry import (box_union, disk_mass_properties, lattice_box,
                               particle_array, solid_body, still_water_tank,
                               surface_normals)
-from sph_dem.materials import Material
 from sph_dem.mixing import mixing_series
 from sph_dem.rigid_body import MassProperties
 from sph_dem.scheme import PlaneWall, SPHDEMScheme
@@ -65,9 +64,6 @@ from sph_dem.walls import wall_layers
 RHO0, G, NU = 1000.0, 9.81, 1e-6
 D = 0.11
 WIDTH, DEPTH = 30 * D, 15 * D
-PARTICLE = dict(E=1e9, nu=0.23)
-WALL = Material(69e9, 0.3, 2700.0)
-MU = 0.5
 COLUMNS = (9 * D, 15 * D, 21 * D)
 PADDLE = (D, 0.75)
 BLADE = (0.9, D)
@@ -204,20 +200,12 @@ class StirredTankMixing(StirredTankApplication):
                 st_mass.mass, st_mass.centre, st_mass.inertia)])
         stirrer_bodies.prescribe(0, motion)
         obstacle = Obstacle(stirrer_bodies, surface_normals(
-            stir_inside, st_xy, dx), WALL, 0.5 * dx)
+            stir_inside, st_xy, dx), self.wall_material(), 0.5 * dx)
         self.watch_stirrer(fluid, stirrer_bodies, obstacle, stir_inside, 2)
-        contact = BodyContact(
-            Material(PARTICLE['E'], PARTICLE['nu'], max(self.rho)),
-            radius=radius, planes=[PlaneWall((0, 0, 0), (0, 1, 0)),
-                                   PlaneWall((0, 0, 0), (1, 0, 0)),
-                                   PlaneWall((WIDTH, 0, 0), (-1, 0, 0))],
-            wall_material=WALL, restitution=0.5, wall_restitution=0.5,
-            friction=MU, wall_friction=MU, gap=dx, obstacles=[obstacle],
-            v_max=max(o.speed, 4.0))
-        self.bodies = self.scheme.make_rigid_bodies(
-            disks, name='disk_bodies', mass_properties=masses,
-            contact=contact, contact_substeps=not o.single_rate)
-        self.recorded_bodies = self.bodies
+        self.make_particle_bodies(
+            disks, 'disk_bodies', masses, radius,
+            [PlaneWall((0, 0, 0), (0, 1, 0)), PlaneWall((0, 0, 0), (1, 0, 0)),
+             PlaneWall((WIDTH, 0, 0), (-1, 0, 0))], v_max=max(o.speed, 4.0))
         # Splash may rise above the walls (at 3 m/s a jet ran up the right
         # wall past its top, 3 depths high, at 4.6 m/s) and fall back: only
         # the sides and the floor bound the tank.

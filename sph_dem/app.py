@@ -134,6 +134,11 @@ class StirredTankApplication(SPHDEMApplication):
 
     VOLUME_BOUND = 0.01
     MAX_OVERLAP = 0.01
+    # The study's materials: particles E = 1e9 Pa, nu = 0.23, mu = 0.5;
+    # walls and stirrer E = 69e9 Pa, nu = 0.3.
+    PARTICLE = dict(E=1e9, nu=0.23)
+    WALL = dict(E=69e9, nu=0.3, rho=2700.0)
+    MU = 0.5
 
     def add_stirred_tank_options(self, group, speed=1.0):
         group.add_argument('--speed', type=float, default=speed,
@@ -189,6 +194,30 @@ class StirredTankApplication(SPHDEMApplication):
         self.stirrer_log = {k: [] for k in ('t', 'x', 'v', 'omega', 'F_fluid',
                                             'T_fluid', 'F_particles',
                                             'T_particles')}
+
+    def wall_material(self):
+        from .materials import Material
+        return Material(**self.WALL)
+
+    def make_particle_bodies(self, members, name, masses, radius, planes,
+                             v_max):
+        """``self.bodies``: the particles' rigid bodies, touching each other,
+        the ``planes`` and the stirrer (after :meth:`watch_stirrer`) with
+        restitution 0.5 and a contact gap of one spacing; contacts in
+        sub-steps unless ``--single-rate``."""
+        from .body_contact import BodyContact
+        from .materials import Material
+        contact = BodyContact(
+            Material(self.PARTICLE['E'], self.PARTICLE['nu'], max(self.rho)),
+            radius=radius, planes=planes, wall_material=self.wall_material(),
+            restitution=0.5, wall_restitution=0.5, friction=self.MU,
+            wall_friction=self.MU, gap=self.dx, obstacles=[self.obstacle],
+            v_max=v_max)
+        self.bodies = self.scheme.make_rigid_bodies(
+            members, name=name, mass_properties=masses, contact=contact,
+            contact_substeps=not self.options.single_rate)
+        self.recorded_bodies = self.bodies
+        return self.bodies
 
     def post_step(self, solver):
         super().post_step(solver)
