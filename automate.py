@@ -32,6 +32,18 @@ def results(case):
         return json.load(f)
 
 
+def resume_if_stopped(path):
+    """``{'resume': None}`` (the option ``--resume``) for a case that was
+    stopped with a checkpoint in ``path`` (a session ended, the machine went
+    down) and has not completed since: automan runs it again, and it goes on
+    from its last output instead of from the start (:mod:`sph_dem.
+    checkpoint`). A case that stopped on a check has ``results.json`` and is
+    not resumed."""
+    stopped = os.path.exists(os.path.join(path, 'checkpoint.pkl')) and \
+        not os.path.exists(os.path.join(path, 'results.json'))
+    return {'resume': None} if stopped else {}
+
+
 def write_table(path, header, rows):
     lines = ['| ' + ' | '.join(header) + ' |',
              '|' + '---|' * len(header)]
@@ -505,7 +517,8 @@ class ExampleRuns(PySPHProblem):
 
     def setup(self):
         self.cases = [Simulation(self.input_path(case), PY + self.script,
-                                 job_info=self.job, **opts)
+                                 job_info=self.job, **opts,
+                                 **resume_if_stopped(self.input_path(case)))
                       for case, opts in self.runs.items()]
 
     def run(self):
@@ -640,7 +653,9 @@ class StirredTankStudy(PySPHProblem):
     def setup(self):
         self.cases = [Simulation(self.input_path(name),
                                  PY + 'stirred_tank_mixing.py', job_info=JOB,
-                                 **opts) for name, opts in self._runs()]
+                                 **opts, **resume_if_stopped(
+                                     self.input_path(name)))
+                      for name, opts in self._runs()]
 
     def run(self):
         """Summary of the cases that have run (``-m`` runs a subset, e.g.

@@ -81,7 +81,8 @@ def _jsonable(value):
 
 
 def run_summary(output_dir, info_fname, fname=None):
-    """Particle count, step count and solve wall time of a finished run."""
+    """Particle count, step count and solve wall time of a finished run
+    (over all its parts, when it was resumed at the times ``resumed_at``)."""
     files = output_files(output_dir, fname)
     arrays, solver_data = load_output(files[-1])
     n_particles = int(sum(pa.get_number_of_particles()
@@ -92,7 +93,8 @@ def run_summary(output_dir, info_fname, fname=None):
             't_final': float(solver_data['t']),
             'dt': float(solver_data['dt']),
             'run_time_s': float(info.get('cpu_time', 0.0)),
-            'completed': bool(info.get('completed', False))}
+            'completed': bool(info.get('completed', False)),
+            'resumed_at': info.get('resumed_at', [])}
 
 
 def write_results(output_dir, case, parameters, summary, errors, curves,

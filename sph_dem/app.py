@@ -16,7 +16,11 @@ Adds to PySPH's ``Application`` what every example needs:
   directory, also when a run stops early;
 - neighbour caching on by default (PySPH's ``--cache-nnps``): the
   kick-drift-kick step evaluates two stages per neighbour update, and the
-  cache saves about 20 % of the step (measured on the 20k-particle tank).
+  cache saves about 20 % of the step (measured on the 20k-particle tank);
+- in an example that calls :meth:`~SPHDEMApplication.add_resume_option`, a
+  checkpoint (:mod:`sph_dem.checkpoint`) after each output, and
+  ``--resume`` to continue a run that was stopped (a session ended, the
+  machine went down) from it.
 """
 
 import os
@@ -29,6 +33,9 @@ import numpy as np  # noqa: E402
 from pysph.solver.application import Application  # noqa: E402
 
 from .analysis import BodyHistory, run_summary, write_results  # noqa: E402
+from .checkpoint import (check_same_options, read_checkpoint,  # noqa: E402
+                         remove_outputs_after, restore_checkpoint,
+                         write_checkpoint)
 from .validation import SimulationUnstable  # noqa: E402
 
 
@@ -41,9 +48,90 @@ class SPHDEMApplication(Application):
     watchdog = None
     recorded_bodies = None
     record_every = 10
+    # Options that may change when a run is resumed: they do not change the
+    # physics.
+    RESUME_FREE_OPTIONS = ('resume', 'quiet', 'loglevel', 'logfile',
+                           'print_log', 'max_steps', 'openmp', 'with_openmp',
+                           'omp_schedule', 'profile', 'suppress_warnings',
+                           'post_process', 'output_dir')
 
     def initialize(self):
         self.cache_nnps = True
+        self.resumed_at = []
+        self._checkpoint_count = None
+        self._run_time_before = 0.0
+        self._start = None
+
+    # ------------------------------------------------------------------
+    # Checkpoints
+    def add_resume_option(self, group):
+        """Offer ``--resume`` and write a checkpoint after each output."""
+        group.add_argument(
+            '--resume', action='store_true', default=False,
+            help='Continue the run in the output directory from its last '
+            'checkpoint (written after each output), with the options it '
+            'was started with.')
+
+    @property
+    def checkpointing(self):
+        return hasattr(self.options, 'resume')
+
+    @property
+    def checkpoint_state(self):
+        """The application's own attributes that change during a run (its
+        records), kept in checkpoints."""
+        return ('body_history',) if self.recorded_bodies is not None else ()
+
+    @property
+    def checkpoint_file(self):
+        return os.path.join(self.output_dir, 'checkpoint.pkl')
+
+    def checkpointed(self):
+        """``{name: object}`` whose ``checkpoint_state`` a checkpoint keeps:
+        this application, the scheme's rigid bodies, their contacts and the
+        contacts' obstacles."""
+        objects = {'application': self}
+        for k, bodies in enumerate(self.scheme.bodies):
+            objects['bodies_%d' % k] = bodies
+            if bodies.contact is not None:
+                objects['contact_%d' % k] = bodies.contact
+                for j, obstacle in enumerate(bodies.contact.obstacles):
+                    objects['obstacle_%d_%d' % (k, j)] = obstacle
+        return objects
+
+    def _create_particles(self, particle_factory, *args, **kw):
+        """The scene from ``create_particles``; resumed, the checkpoint
+        then copied into it (before the neighbour search is built)."""
+        super()._create_particles(particle_factory, *args, **kw)
+        if self.checkpointing and self.options.resume:
+            data = read_checkpoint(self.checkpoint_file)
+            check_same_options(data['parameters'], self.parameters(),
+                               self.RESUME_FREE_OPTIONS)
+            restore_checkpoint(data, self.solver, self.particles,
+                               self.checkpointed())
+            self._checkpoint_count = self.solver.count
+            self._run_time_before = data['run_time_s']
+            self.resumed_at = data['resumed_at'] + [self.solver.t]
+
+    def run_time(self):
+        """Wall time of the solve so far, over all resumed parts."""
+        return self._run_time_before + time.perf_counter() - self._start
+
+    def _output_written(self, count):
+        base = os.path.join(self.output_dir, '%s_%05d' % (self.fname, count))
+        return any(os.path.exists(base + ext) for ext in ('.hdf5', '.npz'))
+
+    def pre_step(self, solver):
+        """A checkpoint after each output: here the next step has not
+        begun, and the arrays hold the accelerations it starts from."""
+        if self.checkpointing and solver.count != self._checkpoint_count \
+                and self._output_written(solver.count):
+            write_checkpoint(self.checkpoint_file, solver, self.particles,
+                             self.checkpointed(),
+                             parameters=self.parameters(),
+                             run_time_s=self.run_time(),
+                             resumed_at=self.resumed_at)
+            self._checkpoint_count = solver.count
 
     def post_step(self, solver):
         if self.watchdog is not None:
@@ -70,11 +158,18 @@ class SPHDEMApplication(Application):
 
     def run(self, argv=None):
         self.setup(argv)
-        if self.recorded_bodies is not None:
+        if self.resumed_at:
+            self.solver.integrator.resumed = True
+            stale = remove_outputs_after(self.output_dir, self.fname,
+                                         self.solver.count)
+            print('sph_dem: resuming at t = %.6g s, step %d; removed the '
+                  'outputs written after it: %s'
+                  % (self.solver.t, self.solver.count, stale or 'none'))
+        elif self.recorded_bodies is not None:
             # The initial state, before the first step.
             self.body_history = BodyHistory()
             self.body_history.record(self.solver.t, self.recorded_bodies)
-        start = time.perf_counter()
+        self._start = time.perf_counter()
         try:
             try:
                 self.solve()
@@ -90,12 +185,15 @@ class SPHDEMApplication(Application):
             self.solver.dump_output()
             self._save_body_history()
             self._write_info(self.info_filename, completed=False,
-                             cpu_time=time.perf_counter() - start)
+                             cpu_time=self.run_time(),
+                             resumed_at=self.resumed_at)
             write_results(self.output_dir, self.case, self.parameters(),
                           self._summary(), errors={}, curves={},
                           status='unstable', message=str(exc))
             raise SystemExit('sph_dem: run stopped: %s Outputs so far are in '
                              '%s' % (exc, self.output_dir))
+        self._write_info(self.info_filename, completed=True,
+                         cpu_time=self.run_time(), resumed_at=self.resumed_at)
         self._save_body_history()
         self.post_process(self.info_filename)
 
@@ -134,6 +232,7 @@ class StirredTankApplication(SPHDEMApplication):
     A violation stops the run with a message, keeping the outputs.
     """
 
+    checkpoint_state = ('body_history', 'stirrer_log')
     VOLUME_BOUND = 0.01
     MAX_OVERLAP = 0.01
     # The study's materials: particles E = 1e9 Pa, nu = 0.23, mu = 0.5;
@@ -165,6 +264,7 @@ class StirredTankApplication(SPHDEMApplication):
         group.add_argument('--snapshots', default=None,
                            help='Times of the snapshot figures [s], e.g. '
                            '0,2,5,11 (default: start, middle and end).')
+        self.add_resume_option(group)
 
     def consume_stirred_tank_options(self):
         """Check the shared options; ``self.rho``: the two populations'
@@ -209,6 +309,9 @@ class StirredTankApplication(SPHDEMApplication):
         self.stirrer_log = {k: [] for k in ('t', 'x', 'v', 'omega', 'F_fluid',
                                             'T_fluid', 'F_particles',
                                             'T_particles')}
+
+    def checkpointed(self):
+        return {**super().checkpointed(), 'fluid_watch': self.fluid_watch}
 
     def wall_material(self):
         from .materials import Material

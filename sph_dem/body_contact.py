@@ -62,6 +62,8 @@ class Obstacle:
     ``force`` and ``torque`` (about each obstacle body's centre) hold the
     spheres' push on the obstacle from the last evaluation."""
 
+    checkpoint_state = ('force', 'torque')
+
     def __init__(self, bodies, normals, material, point_radius):
         outer = np.linalg.norm(normals, axis=1) > 0.0
         self.bodies = bodies
@@ -129,6 +131,11 @@ class BodyContact:
         The time step is the Hertz contact time at impact speed ``v_max``
         of the stiffest pair over ``steps_per_contact``.
     """
+
+    # The tangential springs and the overlap records (:mod:`sph_dem.
+    # checkpoint`).
+    checkpoint_state = ('history', 'max_overlap', 'max_depth',
+                        'largest_overlap')
 
     def __init__(self, material, radius=None, planes=(), wall_material=None,
                  restitution=1.0, wall_restitution=1.0, point_radius=None,

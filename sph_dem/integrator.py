@@ -28,7 +28,13 @@ class KickDriftKickIntegrator(Integrator):
     evaluated before the first step (``initial_acceleration``), and, in a
     periodic domain, the ghost copies are refreshed before continuity so that
     they carry the half-step velocities too.
+
+    A run resumed from a checkpoint sets ``resumed``: its accelerations came
+    with the checkpoint, and the first evaluation is skipped
+    (:mod:`sph_dem.checkpoint`).
     """
+
+    resumed = False
 
     def one_timestep(self, t, dt):
         self.stage1()
@@ -68,7 +74,8 @@ class KickDriftKickIntegrator(Integrator):
         """Evaluate the force stage once, so that the first half kick has
         :math:`\\mathbf{a}^0`. It is given a zero step so that contact
         histories are not advanced by this extra evaluation."""
-        self.acceleration_evals[-1].compute(t, 0.0)
+        if not self.resumed:
+            self.acceleration_evals[-1].compute(t, 0.0)
 
 
 class FluidStep(IntegratorStep):
@@ -192,7 +199,8 @@ class RigidBodyKDKIntegrator(KickDriftKickIntegrator):
 
     def initial_acceleration(self, t, dt):
         super().initial_acceleration(t, dt)
-        self.sum_body_forces(t)
+        if not self.resumed:
+            self.sum_body_forces(t)
 
 
 class MemberStep(IntegratorStep):

@@ -111,6 +111,11 @@ class RigidBodies:
     (a stirrer; a body held still while the fluid settles).
     """
 
+    # What changes during a run (:mod:`sph_dem.checkpoint`).
+    checkpoint_state = ('x', 'v', 'R', 'L', 'F', 'T', 'F_members',
+                        'T_members', 'F_contact', 'T_contact', '_t_contact',
+                        '_contact_current')
+
     def __init__(self, members, name='bodies', inertia=None, omega=None,
                  mass_properties=None, gravity=(0.0, 0.0, 0.0),
                  contact=None):

@@ -113,6 +113,8 @@ class FluidWatch:
     change and count seen in ``volume_change`` and ``inside_count``.
     """
 
+    checkpoint_state = ('volume0', 'volume_change', 'inside_count')
+
     def __init__(self, fluid, inside=(), volume_bound=0.01, every=50):
         self.fluid = fluid
         self.inside = list(inside)

@@ -1,0 +1,139 @@
+"""Checkpoints: continue a run from its last output.
+
+PySPH's own ``--restart-file`` reloads the particle arrays of an output
+file in place of ``create_particles`` (pysph 1.0b2 marks it "not tested,
+probably does not work"). That is not enough here, for two reasons:
+
+- a scene keeps part of its state in Python objects that refer to the
+  arrays made by ``create_particles``: the rigid bodies' centres,
+  orientations, momenta and forces (:class:`sph_dem.rigid_body.
+  RigidBodies`), the tangential spring of every body contact
+  (:class:`sph_dem.body_contact.BodyContact`), the run's records and
+  checks;
+- an output file holds only the output properties, not the accelerations
+  of the last force evaluation. Re-evaluating them at the start would use
+  the full-step velocities where the kick-drift-kick step used the
+  half-step ones, and the resumed run would drift from the continuous one.
+
+A checkpoint keeps all of it: every property and constant of every
+particle array, the solver's time, step and count, and, for each object
+given, the attributes named in its ``checkpoint_state``. The scene is built
+again from the same options (so that every object exists and refers to the
+right arrays), then the checkpoint is copied into it; a resumed run is then
+bit-identical to the continuous one (``tests/test_checkpoint.py``).
+"""
+
+import os
+import pickle
+
+
+def object_state(obj):
+    """The attributes of ``obj`` named in its ``checkpoint_state``."""
+    return {name: getattr(obj, name) for name in obj.checkpoint_state}
+
+
+def restore_object_state(obj, state):
+    for name, value in state.items():
+        setattr(obj, name, value)
+
+
+def array_state(pa):
+    """Copies of all properties and constants of a particle array."""
+    return {'n': pa.get_number_of_particles(),
+            'properties': {k: pa.get(k).copy() for k in pa.properties},
+            'constants': {k: pa.get(k).copy() for k in pa.constants}}
+
+
+def restore_array_state(pa, state):
+    """Copy a saved array state into ``pa``, which must have the same
+    particles and properties (the scene built from the same options)."""
+    n = pa.get_number_of_particles()
+    if state['n'] != n:
+        raise ValueError(
+            'checkpoint: array %r has %d particles in the checkpoint and %d '
+            'in the scene; resume with the options the run was started with.'
+            % (pa.name, state['n'], n))
+    for kind in ('properties', 'constants'):
+        for name, values in state[kind].items():
+            target = pa.get(name)
+            if target.shape != values.shape:
+                raise ValueError(
+                    'checkpoint: %r of array %r has shape %s in the '
+                    'checkpoint and %s in the scene.'
+                    % (name, pa.name, values.shape, target.shape))
+            target[:] = values
+
+
+def write_checkpoint(path, solver, particles, objects, **extra):
+    """Write the checkpoint of the run now (between two steps) to ``path``,
+    atomically: a run killed while writing keeps its previous checkpoint.
+    ``objects``: ``{name: object}``, each with a ``checkpoint_state``."""
+    data = {'solver': {'t': solver.t, 'dt': solver.dt, 'count': solver.count,
+                       'prev_dt': solver._prev_dt},
+            'arrays': {pa.name: array_state(pa) for pa in particles},
+            'objects': {k: object_state(o) for k, o in objects.items()},
+            **extra}
+    tmp = path + '.tmp'
+    with open(tmp, 'wb') as f:
+        pickle.dump(data, f, protocol=pickle.HIGHEST_PROTOCOL)
+    os.replace(tmp, path)
+
+
+def read_checkpoint(path):
+    if not os.path.exists(path):
+        raise ValueError(
+            '--resume: there is no checkpoint %s; start the run without '
+            '--resume.' % path)
+    with open(path, 'rb') as f:
+        return pickle.load(f)
+
+
+def check_same_options(saved, now, free=()):
+    """Refuse to resume with options (JSON-friendly ``{name: value}``) that
+    differ from those the run started with, except those in ``free``."""
+    changed = sorted(k for k in set(saved) | set(now) if k not in free and
+                     saved.get(k) != now.get(k))
+    if changed:
+        raise ValueError(
+            '--resume: the run was started with other options: %s. Resume '
+            'with the options it was started with.' % ', '.join(
+                '%s=%r (now %r)' % (k, saved.get(k), now.get(k))
+                for k in changed))
+
+
+def restore_checkpoint(data, solver, particles, objects):
+    """Copy a checkpoint into a scene built from the same options, and set
+    the solver's time, step and count."""
+    arrays = {pa.name: pa for pa in particles}
+    if set(arrays) != set(data['arrays']):
+        raise ValueError('checkpoint: arrays %s, the scene has %s.'
+                         % (sorted(data['arrays']), sorted(arrays)))
+    for name, state in data['arrays'].items():
+        restore_array_state(arrays[name], state)
+    if set(objects) != set(data['objects']):
+        raise ValueError('checkpoint: objects %s, the scene has %s.'
+                         % (sorted(data['objects']), sorted(objects)))
+    for name, state in data['objects'].items():
+        restore_object_state(objects[name], state)
+    s = data['solver']
+    solver.t, solver.dt, solver.count = s['t'], s['dt'], s['count']
+    solver._prev_dt = s['prev_dt']
+    for pa in particles:
+        pa.set_time(solver.t)
+
+
+def output_count(path):
+    """Step count in the name of a PySPH output file."""
+    return int(os.path.splitext(path)[0].rsplit('_', 1)[1])
+
+
+def remove_outputs_after(output_dir, fname, count):
+    """Remove the output files written after step ``count`` (by the part
+    of the run that a resume repeats); returns their names."""
+    from .analysis import output_files
+    stale = [f for f in output_files(output_dir, fname)
+             if output_count(f) > count]
+    for f in stale:
+        os.remove(f)
+    return [os.path.basename(f) for f in stale]
+

@@ -1,0 +1,172 @@
+"""Checkpoints (:mod:`sph_dem.checkpoint`): a run stopped and resumed from
+its checkpoint ends bit-identical to the run that went straight through."""
+
+import os
+import pickle
+
+import numpy as np
+import pytest
+from pysph.base.utils import get_particle_array
+
+from sph_dem.checkpoint import (array_state, check_same_options,
+                                object_state, restore_array_state,
+                                restore_object_state)
+from sph_dem.rigid_body import RigidBodies
+
+R, DT = 0.05, 1e-4
+
+
+def _sliding_disk():
+    """A disk body sliding at 1 m/s on a floor with friction 0.3: it slips
+    for about 0.11 s, with its tangential spring at the Coulomb bound."""
+    from sph_dem.body_contact import BodyContact
+    from sph_dem.materials import Material
+    from sph_dem.scheme import PlaneWall
+    members = get_particle_array(name='disk', x=[0.0], y=[R], u=[1.0],
+                                 m=[1.0])
+    members.add_property('body_id', type='int')
+    for p in ('fx', 'fy', 'fz'):
+        members.add_property(p)
+    bodies = RigidBodies(members, gravity=(0.0, -9.81, 0.0), inertia=[
+        R * R * np.diag([0.25, 0.25, 0.5])])
+    rubber = Material(1e7, 0.3, 1000.0)
+    bodies.contact = BodyContact(rubber, radius=[R], restitution=0.5,
+                                 wall_restitution=0.5, wall_friction=0.3,
+                                 planes=[PlaneWall((0, 0, 0), (0, 1, 0))],
+                                 wall_material=rubber)
+    bodies.sum_forces(0.0)
+    return bodies
+
+
+def _advance(bodies, step0, steps):
+    for k in range(step0, step0 + steps):
+        bodies.kick(0.5 * DT)
+        bodies.drift(DT)
+        bodies.sum_forces((k + 1) * DT)
+        bodies.kick(0.5 * DT)
+
+
+def _checkpoint(bodies, with_contact=True):
+    state = {'bodies': object_state(bodies),
+             'members': array_state(bodies.members)}
+    if with_contact:
+        state['contact'] = object_state(bodies.contact)
+    return pickle.dumps(state)
+
+
+def _resume(saved):
+    bodies = _sliding_disk()
+    state = pickle.loads(saved)
+    restore_object_state(bodies, state['bodies'])
+    restore_array_state(bodies.members, state['members'])
+    if 'contact' in state:
+        restore_object_state(bodies.contact, state['contact'])
+    return bodies
+
+
+def test_resumed_bodies_and_contact_history_continue_exactly():
+    """Once it rolls (0.12 s), the disk is checkpointed, and a new disk made
+    from the same inputs continues from the checkpoint to 0.15 s: every
+    number equals the straight run's. Without the contact's tangential
+    spring in the checkpoint it does not. (While the disk slips the spring
+    sits at the Coulomb bound, and forgetting it changes nothing.)"""
+    straight = _sliding_disk()
+    _advance(straight, 0, 1500)
+    first = _sliding_disk()
+    _advance(first, 0, 1200)
+    assert first.contact.history, 'the disk rolls on a tangential spring'
+    for with_contact, same in ((True, True), (False, False)):
+        resumed = _resume(_checkpoint(first, with_contact))
+        _advance(resumed, 1200, 300)
+        for name in ('x', 'v', 'L', 'R', 'F', 'T'):
+            assert np.array_equal(getattr(resumed, name),
+                                  getattr(straight, name)) == same, name
+    assert straight.v[0, 0] == pytest.approx(2.0 / 3.0, rel=1e-3)  # rolls
+
+
+def test_array_state_refuses_another_scene():
+    saved = array_state(get_particle_array(name='fluid', x=[0.0, 1.0]))
+    with pytest.raises(ValueError, match="'fluid' has 2 particles"):
+        restore_array_state(get_particle_array(name='fluid', x=[0.0]), saved)
+
+
+def test_resume_with_other_options_is_refused_by_name():
+    check_same_options({'speed': 3.0, 'quiet': False},
+                       {'speed': 3.0, 'quiet': True}, free=('quiet',))
+    with pytest.raises(ValueError, match=r'speed=3\.0 \(now 5\.0\)'):
+        check_same_options({'speed': 3.0}, {'speed': 5.0})
+
+
+@pytest.mark.slow
+def test_stirred_tank_resumed_run_is_bit_identical(tmp_path):
+    """The 2D stirred tank to 0.03 s (outputs every 0.01 s) straight, and
+    stopped at step 100 (``--max-steps``), then resumed with ``--resume``
+    from its checkpoint at the 0.01 s output: the same particles at the end,
+    the same mixing and stirrer records; the output the stopped part wrote
+    after its checkpoint is removed, and the resume is recorded."""
+    from conftest import load_example
+
+    from sph_dem.analysis import (load_output, output_files, read_results)
+    module = load_example('stirred_tank_mixing')
+    args = ['-q', '--tf', '0.03', '--n-frames', '3', '--snapshots', '0.03']
+
+    def run(name, *extra):
+        app = module.StirredTankMixing()
+        app.run(args + ['-d', str(tmp_path / name)] + list(extra))
+        return app
+
+    straight = run('straight')
+    run('split', '--max-steps', '100')
+    split_dir = str(tmp_path / 'split')
+    assert os.path.exists(os.path.join(split_dir, 'checkpoint.pkl'))
+    # Options other than those it started with are refused, by name.
+    with pytest.raises(ValueError, match='speed'):
+        run('split', '--resume', '--speed', '2')
+    resumed = run('split', '--resume')
+    files = [output_files(a.output_dir, a.fname) for a in (straight, resumed)]
+    assert [os.path.basename(f) for f in files[0]] == \
+        [os.path.basename(f) for f in files[1]]
+    end = [load_output(f[-1])[0] for f in files]
+    for array, props in (('fluid', ('x', 'y', 'u', 'v', 'rho')),
+                         ('disk_bodies', ('x', 'y', 'u', 'v', 'R')),
+                         ('stirrer_body', ('x', 'u'))):
+        for p in props:
+            assert np.array_equal(end[0][array].get(p), end[1][array].get(p)
+                                  ), (array, p)
+    res = [read_results(a.output_dir) for a in (straight, resumed)]
+    assert res[1]['resumed_at'] == [pytest.approx(0.01)]
+    assert res[0]['resumed_at'] == []
+    for curve in ('mixing', 'stirrer'):
+        for key, values in res[0]['curves'][curve].items():
+            assert np.array_equal(values, res[1]['curves'][curve][key]), key
+    assert res[1]['n_steps'] == res[0]['n_steps']
+    assert res[1]['run_time_s'] > 0.0
+
+
+def test_resume_without_a_checkpoint_is_a_clear_error(run_example):
+    with pytest.raises(ValueError, match='no checkpoint'):
+        run_example('stirred_tank_mixing', 'StirredTankMixing', '--resume',
+                    '--tf', '0.01')
+
+
+def test_automate_resumes_a_stopped_case_only(tmp_path):
+    """``python automate.py`` continues a study case that stopped with a
+    checkpoint and no results (``--resume``), and starts the others, or one
+    that stopped on a check (it has results.json), afresh."""
+    import sys
+
+    from conftest import ROOT
+    sys.path.insert(0, ROOT)
+    import automate
+    study = tmp_path / 'stirred_tank_study'
+    for name, files in (('paddle_rho_1050_v1', ['checkpoint.pkl']),
+                        ('paddle_rho_1050_v3', ['checkpoint.pkl',
+                                                'results.json'])):
+        (study / name).mkdir(parents=True)
+        for f in files:
+            (study / name / f).write_text('')
+    problem = automate.StirredTankStudy(str(tmp_path), str(tmp_path / 'fig'))
+    problem.setup()
+    resumed = [os.path.basename(c.root) for c in problem.cases
+               if '--resume' in c.command]
+    assert resumed == ['paddle_rho_1050_v1']
