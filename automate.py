@@ -451,11 +451,12 @@ class CylinderWaterEntry(PySPHProblem):
         return 'cylinder_water_entry'
 
     def setup(self):
-        self.cases = [
-            Simulation(self.input_path('rho_%d_d_dx_%d' % (rho, n)),
-                       PY + 'cylinder_water_entry.py', job_info=JOB,
-                       density=rho, d_dx=n)
-            for rho in self.densities for n in self.resolutions]
+        paths = {(rho, n): self.input_path('rho_%d_d_dx_%d' % (rho, n))
+                 for rho in self.densities for n in self.resolutions}
+        self.cases = [Simulation(path, PY + 'cylinder_water_entry.py',
+                                 job_info=JOB, density=rho, d_dx=n,
+                                 **resume_if_stopped(path))
+                      for (rho, n), path in paths.items()]
 
     def run(self):
         self.make_output_dir()
@@ -552,10 +553,13 @@ class SettlingCylinder(ExampleRuns):
 
 
 class TwoParticlesSettling(ExampleRuns):
-    """Drafting, kissing and tumbling of two disks (Hashemi et al. 2012)."""
+    """Drafting, kissing and tumbling of two disks (Hashemi et al. 2012), at
+    the refdata README's density 1010 and at 1100, which a drag balance says
+    the reference curves need (docs/validation.md)."""
     name = 'two_particles_settling'
     script = 'two_particles_settling.py'
-    runs = {'d_dx_10': dict(d_dx=10)}
+    runs = {'d_dx_10': dict(d_dx=10),
+            'd_dx_10_density_1100': dict(d_dx=10, density=1100)}
     figures = ('velocities.png',)
 
 

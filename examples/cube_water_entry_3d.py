@@ -56,6 +56,7 @@ class CubeWaterEntry3D(SPHDEMApplication):
                            'that divides the tank: 6, 12).')
         group.add_argument('--hdx', type=float, default=1.2,
                            help='Smoothing length over particle spacing.')
+        self.add_resume_option(group)
 
     def consume_user_options(self):
         o = self.options

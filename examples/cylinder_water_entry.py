@@ -104,6 +104,7 @@ class CylinderWaterEntry(SPHDEMApplication):
                            dest='floor_contact', default=False,
                            help='DEM contact of the cylinder with the tank '
                            'floor (a fast, dense cylinder reaches it).')
+        self.add_resume_option(group)
 
     def consume_user_options(self):
         o = self.options
