@@ -48,8 +48,8 @@ class SPHDEMApplication(Application):
     watchdog = None
     recorded_bodies = None
     record_every = 10
-    # Options that may change when a run is resumed: they do not change the
-    # physics.
+    # Options that may change when a run is resumed: they change neither the
+    # physics nor the outputs.
     RESUME_FREE_OPTIONS = ('resume', 'quiet', 'loglevel', 'logfile',
                            'print_log', 'max_steps', 'openmp', 'with_openmp',
                            'omp_schedule', 'profile', 'suppress_warnings',
@@ -101,17 +101,32 @@ class SPHDEMApplication(Application):
 
     def _create_particles(self, particle_factory, *args, **kw):
         """The scene from ``create_particles``; resumed, the checkpoint
-        then copied into it (before the neighbour search is built)."""
+        then copied into it (before the neighbour search is built), and the
+        outputs written after it removed. A fresh start removes the outputs
+        and checkpoint of an earlier run in the same directory."""
         super()._create_particles(particle_factory, *args, **kw)
-        if self.checkpointing and self.options.resume:
+        if not self.checkpointing:
+            return
+        if self.options.resume:
             data = read_checkpoint(self.checkpoint_file)
             check_same_options(data['parameters'], self.parameters(),
                                self.RESUME_FREE_OPTIONS)
             restore_checkpoint(data, self.solver, self.particles,
                                self.checkpointed())
+            self.solver.integrator.resumed = True
             self._checkpoint_count = self.solver.count
             self._run_time_before = data['run_time_s']
             self.resumed_at = data['resumed_at'] + [self.solver.t]
+            print('sph_dem: resuming at t = %.6g s, step %d.'
+                  % (self.solver.t, self.solver.count))
+        elif os.path.exists(self.checkpoint_file):
+            os.remove(self.checkpoint_file)
+        stale = remove_outputs_after(self.output_dir, self.fname,
+                                     self.solver.count if self.resumed_at
+                                     else -1)
+        if stale:
+            print('sph_dem: removed outputs written after step %d: %s'
+                  % (self.solver.count, ', '.join(stale)))
 
     def run_time(self):
         """Wall time of the solve so far, over all resumed parts."""
@@ -158,14 +173,7 @@ class SPHDEMApplication(Application):
 
     def run(self, argv=None):
         self.setup(argv)
-        if self.resumed_at:
-            self.solver.integrator.resumed = True
-            stale = remove_outputs_after(self.output_dir, self.fname,
-                                         self.solver.count)
-            print('sph_dem: resuming at t = %.6g s, step %d; removed the '
-                  'outputs written after it: %s'
-                  % (self.solver.t, self.solver.count, stale or 'none'))
-        elif self.recorded_bodies is not None:
+        if self.recorded_bodies is not None and not self.resumed_at:
             # The initial state, before the first step.
             self.body_history = BodyHistory()
             self.body_history.record(self.solver.t, self.recorded_bodies)
@@ -232,7 +240,8 @@ class StirredTankApplication(SPHDEMApplication):
     A violation stops the run with a message, keeping the outputs.
     """
 
-    checkpoint_state = ('body_history', 'stirrer_log')
+    RESUME_FREE_OPTIONS = SPHDEMApplication.RESUME_FREE_OPTIONS + (
+        'snapshots',)
     VOLUME_BOUND = 0.01
     MAX_OVERLAP = 0.01
     # The study's materials: particles E = 1e9 Pa, nu = 0.23, mu = 0.5;
@@ -309,6 +318,10 @@ class StirredTankApplication(SPHDEMApplication):
         self.stirrer_log = {k: [] for k in ('t', 'x', 'v', 'omega', 'F_fluid',
                                             'T_fluid', 'F_particles',
                                             'T_particles')}
+
+    @property
+    def checkpoint_state(self):
+        return super().checkpoint_state + ('stirrer_log',)
 
     def checkpointed(self):
         return {**super().checkpointed(), 'fluid_watch': self.fluid_watch}

@@ -20,7 +20,9 @@ particle array, the solver's time, step and count, and, for each object
 given, the attributes named in its ``checkpoint_state``. The scene is built
 again from the same options (so that every object exists and refers to the
 right arrays), then the checkpoint is copied into it; a resumed run is then
-bit-identical to the continuous one (``tests/test_checkpoint.py``).
+bit-identical to the continuous one (``tests/test_checkpoint.py``). A
+periodic scene is not supported: its ghost copies are counted in the
+arrays saved, and a new scene has none yet.
 """
 
 import os
@@ -33,6 +35,13 @@ def object_state(obj):
 
 
 def restore_object_state(obj, state):
+    """Set the saved attributes of ``obj``; refuse a checkpoint that does not
+    hold exactly its ``checkpoint_state`` (written by another version)."""
+    if set(state) != set(obj.checkpoint_state):
+        raise ValueError(
+            'checkpoint: it holds %s of %s, this version keeps %s; start the '
+            'run again without --resume.' % (sorted(state), type(obj).__name__,
+                                             sorted(obj.checkpoint_state)))
     for name, value in state.items():
         setattr(obj, name, value)
 
@@ -69,13 +78,16 @@ def write_checkpoint(path, solver, particles, objects, **extra):
     atomically: a run killed while writing keeps its previous checkpoint.
     ``objects``: ``{name: object}``, each with a ``checkpoint_state``."""
     data = {'solver': {'t': solver.t, 'dt': solver.dt, 'count': solver.count,
-                       'prev_dt': solver._prev_dt},
+                       'prev_dt': solver._prev_dt,
+                       'damping_factor': solver._damping_factor},
             'arrays': {pa.name: array_state(pa) for pa in particles},
             'objects': {k: object_state(o) for k, o in objects.items()},
             **extra}
     tmp = path + '.tmp'
     with open(tmp, 'wb') as f:
         pickle.dump(data, f, protocol=pickle.HIGHEST_PROTOCOL)
+        f.flush()
+        os.fsync(f.fileno())    # on disk before it replaces the last one
     os.replace(tmp, path)
 
 
@@ -84,8 +96,13 @@ def read_checkpoint(path):
         raise ValueError(
             '--resume: there is no checkpoint %s; start the run without '
             '--resume.' % path)
-    with open(path, 'rb') as f:
-        return pickle.load(f)
+    try:
+        with open(path, 'rb') as f:
+            return pickle.load(f)
+    except (EOFError, pickle.UnpicklingError) as exc:
+        raise ValueError(
+            '--resume: the checkpoint %s cannot be read (%s); remove it and '
+            'start the run without --resume.' % (path, exc)) from exc
 
 
 def check_same_options(saved, now, free=()):
@@ -118,6 +135,7 @@ def restore_checkpoint(data, solver, particles, objects):
     s = data['solver']
     solver.t, solver.dt, solver.count = s['t'], s['dt'], s['count']
     solver._prev_dt = s['prev_dt']
+    solver._damping_factor = s['damping_factor']
     for pa in particles:
         pa.set_time(solver.t)
 
@@ -128,8 +146,10 @@ def output_count(path):
 
 
 def remove_outputs_after(output_dir, fname, count):
-    """Remove the output files written after step ``count`` (by the part
-    of the run that a resume repeats); returns their names."""
+    """Remove the output files written after step ``count``: by the part of
+    the run that a resume repeats, or (``count`` = -1) by an earlier run in
+    the same directory, which would otherwise be read with the new run's
+    outputs and taken for checkpoint times. Returns their names."""
     from .analysis import output_files
     stale = [f for f in output_files(output_dir, fname)
              if output_count(f) > count]

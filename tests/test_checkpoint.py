@@ -90,6 +90,19 @@ def test_array_state_refuses_another_scene():
         restore_array_state(get_particle_array(name='fluid', x=[0.0]), saved)
 
 
+def test_unreadable_or_other_version_checkpoints_are_refused(tmp_path):
+    from sph_dem.checkpoint import read_checkpoint
+    path = tmp_path / 'checkpoint.pkl'
+    path.write_bytes(b'')       # e.g. the machine went down while writing
+    with pytest.raises(ValueError, match='cannot be read'):
+        read_checkpoint(str(path))
+    bodies = _sliding_disk()
+    state = object_state(bodies)
+    del state['L']
+    with pytest.raises(ValueError, match='this version keeps'):
+        restore_object_state(bodies, state)
+
+
 def test_resume_with_other_options_is_refused_by_name():
     check_same_options({'speed': 3.0, 'quiet': False},
                        {'speed': 3.0, 'quiet': True}, free=('quiet',))
@@ -103,7 +116,8 @@ def test_stirred_tank_resumed_run_is_bit_identical(tmp_path):
     stopped at step 100 (``--max-steps``), then resumed with ``--resume``
     from its checkpoint at the 0.01 s output: the same particles at the end,
     the same mixing and stirrer records; the output the stopped part wrote
-    after its checkpoint is removed, and the resume is recorded."""
+    after its checkpoint is removed, as are those of an earlier run in the
+    same directory, and the resume is recorded."""
     from conftest import load_example
 
     from sph_dem.analysis import (load_output, output_files, read_results)
@@ -116,6 +130,9 @@ def test_stirred_tank_resumed_run_is_bit_identical(tmp_path):
         return app
 
     straight = run('straight')
+    # An earlier run in the same directory (stopped at step 60, between
+    # outputs): a fresh start removes its outputs.
+    run('split', '--max-steps', '60')
     run('split', '--max-steps', '100')
     split_dir = str(tmp_path / 'split')
     assert os.path.exists(os.path.join(split_dir, 'checkpoint.pkl'))
