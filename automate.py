@@ -671,12 +671,12 @@ class StirredTankStudy(PySPHProblem):
         final, rows, series = {}, [], {}
         for (name, opts), case in zip(self._runs(), self.cases):
             if not os.path.exists(case.input_path('results.json')):
-                rows.append([name, 'not run'] + [''] * 10)
+                rows.append([name, 'not run'] + [''] * 11)
                 continue
             res = results(case)
             if res['status'] != 'completed':
                 rows.append([name, res['status'], '%.0f' % res['run_time_s'],
-                             '', '', '', '', '', '', '', '',
+                             '', '', '', '', '', '', '', '', '',
                              res.get('message', '')])
                 continue
             e = res['errors']
@@ -685,7 +685,8 @@ class StirredTankStudy(PySPHProblem):
             final.setdefault(key, []).append((
                 opts['speed'], e['mean_lacey_last_quarter'],
                 e['mean_segregation_last_quarter'],
-                e['mean_layering_last_quarter']))
+                e['mean_layering_last_quarter'],
+                e['mean_resting_last_quarter']))
             rows.append([name, res['status'], '%.0f' % res['run_time_s'],
                          '%.0f' % (res['run_time_s'] / res['t_final']),
                          '%.3f' % e['final_lacey_index'],
@@ -693,6 +694,7 @@ class StirredTankStudy(PySPHProblem):
                          '%.3f' % e['mean_segregation_last_quarter'],
                          '%.2f' % e['mean_layering_last_quarter'],
                          '%.2f' % e['final_suspended_fraction'],
+                         '%.2f' % e['mean_resting_last_quarter'],
                          '%.0f' % e['mean_power_W'],
                          '%.2g' % e['largest_overlap_over_R'],
                          '%.2g' % e['fluid_volume_change_rel']])
@@ -702,8 +704,9 @@ class StirredTankStudy(PySPHProblem):
                 if os.path.exists(case.input_path(fig)):
                     shutil.copy(case.input_path(fig),
                                 self.output_path('%s_%s' % (name, fig)))
-        fig, axes = plt.subplots(3, 1, figsize=(5, 8), sharex=True)
-        labels = ('Lacey index', 'segregation index', 'layering index')
+        fig, axes = plt.subplots(4, 1, figsize=(5, 10), sharex=True)
+        labels = ('Lacey index', 'segregation index', 'layering index',
+                  'fraction at rest')
         for key, points in final.items():
             v, *indices = zip(*sorted(points))
             for a, values in zip(axes, indices):
@@ -723,17 +726,19 @@ class StirredTankStudy(PySPHProblem):
                      'wall time per simulated s', 'final Lacey',
                      'Lacey, last quarter', 'segregation, last quarter',
                      'layering, last quarter',
-                     'suspended at the end', 'mean stirrer power [W/m]',
+                     'off the floor at the end', 'at rest, last quarter',
+                     'mean stirrer power [W/m]',
                      'max overlap / R', 'fluid volume change'],
                     rows)
 
     def _plot_series(self, series):
         """``mixing_vs_time.png``: Lacey index, segregation, layering and
-        suspended fraction against time for every completed case."""
+        the fractions off the floor and at rest against time for every
+        completed case."""
         panels = (('lacey', 'Lacey index'), ('segregation', 'segregation'),
                   ('layering', 'layering'),
-                  ('suspended', 'suspended fraction'))
-        fig, axes = plt.subplots(len(panels), 1, figsize=(6, 9), sharex=True)
+                  ('suspended', 'off the floor'), ('resting', 'at rest'))
+        fig, axes = plt.subplots(len(panels), 1, figsize=(6, 10), sharex=True)
         for ax, (key, label) in zip(axes, panels):
             for name, m in series.items():
                 ax.plot(m['t'], m[key], label=name)

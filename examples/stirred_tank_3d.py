@@ -179,7 +179,9 @@ class StirredTank3D(StirredTankApplication):
         _, pop = self.sphere_centres()
         metrics = mixing_series(h['x'], pop == 1, 0.5 * D, (0, 0, 0),
                                 (LX, DEPTH, LZ), LACEY, DEPTH,
-                                clearance=0.1 + 2 * self.dx / D)
+                                clearance=0.1 + 2 * self.dx / D,
+                                velocities=h['v'],
+                                rest_speed=0.05 * np.sqrt(G * D))
         errors = self.save_stirred_tank_results(
             h['t'], metrics, self.impeller_shape()[0], 3)
         colours = np.array(['tab:blue', 'tab:red'])[pop]

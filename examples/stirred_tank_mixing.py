@@ -78,6 +78,9 @@ BLADE = (0.9, D)
 # disks, 2-3 to an occupied cell, the index jumps by up to 0.3 between
 # outputs; results.json also gives its mean over the last quarter of the run.
 LACEY = (10, 8)
+# A disk slower than this is at rest (on the bottom or in a bed): 0.05
+# sqrt(g D), 5 cm/s; a disk of density 1050 settles at about 0.3 m/s.
+REST_SPEED = 0.05 * np.sqrt(G * D)
 
 
 class StirredTankMixing(StirredTankApplication):
@@ -246,7 +249,8 @@ class StirredTankMixing(StirredTankApplication):
         metrics = mixing_series(
             h['x'][:, :, :2], pop == 1, radius, (0, 0),
             (WIDTH, 2 * self.interface_height()), LACEY, DEPTH,
-            clearance=0.1 + self.dx / radius.min())
+            clearance=0.1 + self.dx / radius.min(),
+            velocities=h['v'][:, :, :2], rest_speed=REST_SPEED)
         errors = self.save_stirred_tank_results(
             h['t'], metrics, self.stirrer_shape()[0], 2)
         colours = np.array(['tab:blue', 'tab:red'])[pop]

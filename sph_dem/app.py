@@ -426,8 +426,10 @@ class StirredTankApplication(SPHDEMApplication):
         errors = {'final_lacey_index': float(metrics['lacey'][-1]),
                   **{'mean_%s_last_quarter' % k: float(np.mean(
                       np.asarray(metrics[k])[last]))
-                     for k in ('lacey', 'segregation', 'layering')},
+                     for k in ('lacey', 'segregation', 'layering',
+                               'resting')},
                   'final_suspended_fraction': float(metrics['suspended'][-1]),
+                  'final_resting_fraction': float(metrics['resting'][-1]),
                   'mean_power_W': float(np.mean(st['power'])),
                   **self.stability(inside, dim)}
         curves = {'mixing': {'t': t, **metrics},
@@ -445,6 +447,7 @@ class StirredTankApplication(SPHDEMApplication):
         fig, (ax, ax_p) = plt.subplots(2, 1, figsize=(5, 5), sharex=True)
         for key, label in (('lacey', 'Lacey index'),
                            ('suspended', 'suspended fraction'),
+                           ('resting', 'resting fraction'),
                            ('segregation', 'segregation'),
                            ('layering', 'layering (upper block above)')):
             ax.plot(t, metrics[key], label=label)

@@ -58,10 +58,22 @@ def dispersion(positions):
 
 def suspended_fraction(heights, radius, floor=0.0, clearance=0.1):
     """Fraction of particles whose bottom is more than ``clearance`` times
-    their radius above the floor (the rest rest on the bottom)."""
+    their radius above the floor. A particle resting on others in a bed
+    counts here as off the floor: :func:`resting_fraction` tells it from one
+    carried by the fluid."""
     heights = np.asarray(heights, float)
     radius = np.broadcast_to(np.asarray(radius, float), heights.shape)
     return float(np.mean(heights - radius - floor > clearance * radius))
+
+
+def resting_fraction(velocities, rest_speed):
+    """Fraction of particles slower than ``rest_speed``: at rest on the
+    floor, on a wall or on other particles in a bed. A particle carried by
+    the fluid moves at least at about its settling speed, far above a small
+    ``rest_speed``."""
+    speed = np.linalg.norm(np.atleast_2d(np.asarray(velocities, float)),
+                           axis=1)
+    return float(np.mean(speed < rest_speed))
 
 
 def segregation_index(positions, is_a, length):
@@ -92,16 +104,19 @@ def layering_index(heights, is_a):
 
 
 def mixing_series(positions, is_a, radius, lo, hi, cells, depth,
-                  clearance=0.1, floor=0.0, up=1):
+                  clearance=0.1, floor=0.0, up=1, velocities=None,
+                  rest_speed=None):
     """The metrics above for each record of ``positions`` (shape
     ``(n_records, n, dim)``): Lacey index on ``cells`` over [lo, hi],
     spreads and mean height (axis ``up``), suspended fraction, the
-    segregation of population A over ``depth`` and its layering. Returns a
-    dict of lists."""
+    segregation of population A over ``depth`` and its layering; with
+    ``velocities`` (the same shape) the fraction resting, slower than
+    ``rest_speed``. Returns a dict of lists."""
     series = {k: [] for k in ('lacey', 'std_x', 'std_y', 'std_z', 'mean_up',
-                              'suspended', 'segregation', 'layering')}
+                              'suspended', 'resting', 'segregation',
+                              'layering')}
     dim = np.shape(positions)[-1]
-    for x in positions:
+    for record, x in enumerate(positions):
         std, mean = dispersion(x)
         series['lacey'].append(lacey_index(x, is_a, lo, hi, cells))
         for k, axis in enumerate('xyz'[:dim]):
@@ -109,6 +124,9 @@ def mixing_series(positions, is_a, radius, lo, hi, cells, depth,
         series['mean_up'].append(float(mean[up]))
         series['suspended'].append(suspended_fraction(
             x[:, up], radius, floor, clearance))
+        if velocities is not None:
+            series['resting'].append(resting_fraction(velocities[record],
+                                                      rest_speed))
         series['segregation'].append(segregation_index(x, is_a, depth))
         series['layering'].append(layering_index(x[:, up], is_a))
     return {k: v for k, v in series.items() if v}

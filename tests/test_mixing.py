@@ -4,7 +4,8 @@ import numpy as np
 import pytest
 
 from sph_dem.mixing import (dispersion, lacey_index, mixing_series,
-                            segregation_index, suspended_fraction)
+                            resting_fraction, segregation_index,
+                            suspended_fraction)
 
 
 def _grid(n_side, per_cell, dim=2):
@@ -51,6 +52,13 @@ def test_dispersion_suspension_and_segregation():
     np.testing.assert_allclose(mean, [1.0, 0.55])
     # Radius 0.1: the two at y = 0.1 rest on the floor.
     assert suspended_fraction(x[:, 1], 0.1) == 0.5
+    # A bed two particles high (one resting on the other, both still) and
+    # one particle settling at 0.3 m/s: two of three at rest, though only
+    # one touches the floor.
+    bed = np.array([[0.0, 0.1], [0.0, 0.3], [1.0, 0.5]])
+    v = np.array([[0.0, 0.0], [0.001, 0.0], [0.0, -0.3]])
+    assert suspended_fraction(bed[:, 1], 0.1) == pytest.approx(2 / 3)
+    assert resting_fraction(v, 0.05) == pytest.approx(2 / 3)
     is_a = np.array([True, True, False, False])
     assert segregation_index(x, is_a, 0.9) == pytest.approx(1.0)
     assert segregation_index(x, [True, False, False, True], 0.9) == 0.0
@@ -58,16 +66,19 @@ def test_dispersion_suspension_and_segregation():
 
 def test_mixing_series_follows_a_segregated_bed_lifted_into_a_mixture():
     """Record 0: A resting in the left cell, B in the right (Lacey 0,
-    nothing suspended); record 1: both cells exactly half A, everything
-    lifted by 1 (all suspended). An ordered mixture beats a random one:
+    nothing suspended, all at rest); record 1: both cells exactly half A,
+    everything lifted by 1 and rising (all suspended, none at rest). An ordered mixture beats a random one:
     sigma^2 = 0 gives M = s0 / (s0 - s0 / 2) = 2 with 2 particles a cell."""
     bed = np.array([[0.25, 0.1], [0.25, 0.1], [0.75, 0.1], [0.75, 0.1]])
     mixed = bed[[0, 2, 1, 3]] + [0.0, 1.0]
     is_a = np.array([True, True, False, False])
+    v = np.zeros((2, 4, 2))
+    v[1, :, 1] = 0.5            # all lifted at 0.5 m/s
     s = mixing_series(np.stack([bed, mixed]), is_a, 0.1, (0, 0), (1, 2),
-                      (2, 1), depth=1.0)
+                      (2, 1), depth=1.0, velocities=v, rest_speed=0.05)
     assert s['lacey'] == [0.0, pytest.approx(2.0)]
     assert s['suspended'] == [0.0, 1.0]
+    assert s['resting'] == [1.0, 0.0]
     assert s['mean_up'] == [pytest.approx(0.1), pytest.approx(1.1)]
     assert s['segregation'] == [pytest.approx(0.5), 0.0]
     assert s['layering'] == [0.0, 0.0]
