@@ -251,13 +251,18 @@ class SPHDEMScheme(Scheme):
                 '--delta', action='store', type=float, dest='delta',
                 default=None,
                 help='Density diffusion coefficient (0 switches it off).')
+            group.add_argument(
+                '--repulsion', action='store', type=float, dest='repulsion',
+                default=None,
+                help='Range of the no-penetration safeguard over h (0 '
+                'switches it off).')
         group.add_argument(
             '--kernel', action='store', type=str, dest='kernel', default=None,
             help='SPH kernel, one of %s.' % ', '.join(KERNELS))
 
     def consume_user_options(self, options):
         given = {k: getattr(options, k, None)
-                 for k in ('alpha', 'delta', 'kernel')}
+                 for k in ('alpha', 'delta', 'kernel', 'repulsion')}
         self.configure(**{k: v for k, v in given.items() if v is not None})
 
     # ------------------------------------------------------------------

@@ -65,6 +65,17 @@ def test_no_density_diffusion_when_delta_is_zero():
     assert 'DensityDiffusion' not in names(make(delta=0.0))
 
 
+def test_no_safeguard_when_repulsion_is_zero_from_the_command_line():
+    import argparse
+    scheme = make()
+    parser = argparse.ArgumentParser()
+    scheme.add_user_options(parser)
+    scheme.consume_user_options(parser.parse_args(['--repulsion', '0']))
+    assert scheme.repulsion == 0.0
+    assert 'BoundaryRepulsion' not in names(scheme)
+    assert 'BoundaryRepulsion' in names(make(repulsion=0.5))
+
+
 def test_no_body_force_without_gravity():
     assert 'BodyForce' not in names(make(gravity=(0.0, 0.0, 0.0)))
 
