@@ -32,6 +32,38 @@ def results(case):
         return json.load(f)
 
 
+RECORD_DIR = os.path.join('docs', 'records')
+
+
+def record_or_results(problem, name, case, thin=('stirrer',), every=10):
+    """A case's results: from its run here, or else from its record.
+
+    A completed run's ``results.json`` is kept, with the curves named in
+    ``thin`` thinned to every ``every``-th point, as the committed record
+    ``docs/records/<problem>/<name>.json``. Study cases take hours each, more
+    than one session of this machine, and the outputs of a session do not
+    outlive it; the records let the study's table and summary figures
+    gather cases run in different sessions. Each record names the code that
+    made it (``code_version``). Returns ``(results, source)`` with source
+    'run' or 'record', or ``(None, None)`` when the case has neither.
+    """
+    record = os.path.join(RECORD_DIR, problem, name + '.json')
+    if os.path.exists(case.input_path('results.json')):
+        res = results(case)
+        if res['status'] == 'completed':
+            kept = dict(res, curves={
+                k: ({a: v[::every] for a, v in c.items()} if k in thin else c)
+                for k, c in res['curves'].items()})
+            os.makedirs(os.path.dirname(record), exist_ok=True)
+            with open(record, 'w') as f:
+                json.dump(kept, f, indent=1)
+        return res, 'run'
+    if os.path.exists(record):
+        with open(record) as f:
+            return json.load(f), 'record'
+    return None, None
+
+
 def resume_if_stopped(path):
     """``{'resume': None}`` (the option ``--resume``) for a case that was
     stopped with a checkpoint in ``path`` (a session ended, the machine went
@@ -670,12 +702,13 @@ class StirredTankStudy(PySPHProblem):
         self.make_output_dir()
         final, rows, series = {}, [], {}
         for (name, opts), case in zip(self._runs(), self.cases):
-            if not os.path.exists(case.input_path('results.json')):
-                rows.append([name, 'not run'] + [''] * 11)
+            res, source = record_or_results(self.get_name(), name, case)
+            if res is None:
+                rows.append([name, 'not run'] + [''] * 12)
                 continue
-            res = results(case)
             if res['status'] != 'completed':
-                rows.append([name, res['status'], '%.0f' % res['run_time_s'],
+                rows.append([name, res['status'], source,
+                             '%.0f' % res['run_time_s'],
                              '', '', '', '', '', '', '', '', '',
                              res.get('message', '')])
                 continue
@@ -687,7 +720,9 @@ class StirredTankStudy(PySPHProblem):
                 e['mean_segregation_last_quarter'],
                 e['mean_layering_last_quarter'],
                 e['mean_resting_last_quarter']))
-            rows.append([name, res['status'], '%.0f' % res['run_time_s'],
+            rows.append([name, res['status'], '%s (%s)' % (
+                             source, (res.get('code_version') or '?')[:7]),
+                         '%.0f' % res['run_time_s'],
                          '%.0f' % (res['run_time_s'] / res['t_final']),
                          '%.3f' % e['final_lacey_index'],
                          '%.3f' % e['mean_lacey_last_quarter'],
@@ -722,7 +757,7 @@ class StirredTankStudy(PySPHProblem):
         plt.close(fig)
         self._plot_series(series)
         write_table(self.output_path('table.md'),
-                    ['case', 'status', 'run time [s]',
+                    ['case', 'status', 'from (code)', 'run time [s]',
                      'wall time per simulated s', 'final Lacey',
                      'Lacey, last quarter', 'segregation, last quarter',
                      'layering, last quarter',

@@ -2,6 +2,7 @@
 
 import json
 import os
+import subprocess
 
 import numpy as np
 from pysph.solver.utils import get_files, load
@@ -97,13 +98,32 @@ def run_summary(output_dir, info_fname, fname=None):
             'resumed_at': info.get('resumed_at', [])}
 
 
+def git_version():
+    """The git commit of the sph_dem checkout that runs (with ``+changes``
+    when its tracked files differ from it), or None outside a checkout."""
+    here = os.path.dirname(os.path.abspath(__file__))
+    try:
+        commit = subprocess.run(['git', 'rev-parse', 'HEAD'], cwd=here,
+                                capture_output=True, text=True, check=True)
+        changed = subprocess.run(['git', 'status', '--porcelain',
+                                  '--untracked-files=no'], cwd=here,
+                                 capture_output=True, text=True, check=True)
+    except (OSError, subprocess.CalledProcessError):
+        return None
+    return commit.stdout.strip() + ('+changes' if changed.stdout.strip()
+                                    else '')
+
+
 def write_results(output_dir, case, parameters, summary, errors, curves,
-                  status='completed', **extra):
+                  status='completed', code_version=None, **extra):
     """Write ``results.json`` and return its path.
 
-    ``curves`` maps a curve name to ``{axis_name: list, ...}``.
+    ``curves`` maps a curve name to ``{axis_name: list, ...}``; the file
+    also names the code that made it, ``code_version`` (by default
+    :func:`git_version` now).
     """
-    results = {'case': case, 'status': status, 'parameters': parameters}
+    results = {'case': case, 'status': status, 'parameters': parameters,
+               'code_version': code_version or git_version()}
     results.update(summary)
     results['errors'] = errors
     results['curves'] = curves

@@ -32,7 +32,8 @@ import numpy as np  # noqa: E402
 
 from pysph.solver.application import Application  # noqa: E402
 
-from .analysis import BodyHistory, run_summary, write_results  # noqa: E402
+from .analysis import (BodyHistory, git_version, run_summary,  # noqa: E402
+                       write_results)
 from .checkpoint import (check_same_options, read_checkpoint,  # noqa: E402
                          remove_outputs_after, restore_checkpoint,
                          write_checkpoint)
@@ -177,6 +178,9 @@ class SPHDEMApplication(Application):
             # The initial state, before the first step.
             self.body_history = BodyHistory()
             self.body_history.record(self.solver.t, self.recorded_bodies)
+        # The code that runs, named in results.json (the tree may change
+        # during a long run).
+        self.code_version = git_version()
         self._start = time.perf_counter()
         try:
             try:
@@ -197,7 +201,8 @@ class SPHDEMApplication(Application):
                              resumed_at=self.resumed_at)
             write_results(self.output_dir, self.case, self.parameters(),
                           self._summary(), errors={}, curves={},
-                          status='unstable', message=str(exc))
+                          status='unstable', message=str(exc),
+                          code_version=self.code_version)
             raise SystemExit('sph_dem: run stopped: %s Outputs so far are in '
                              '%s' % (exc, self.output_dir))
         self._write_info(self.info_filename, completed=True,
@@ -215,7 +220,9 @@ class SPHDEMApplication(Application):
 
     def save_results(self, errors, curves, **extra):
         return write_results(self.output_dir, self.case, self.parameters(),
-                             self._summary(), errors, curves, **extra)
+                             self._summary(), errors, curves,
+                             code_version=getattr(self, 'code_version', None),
+                             **extra)
 
 
 class StirredTankApplication(SPHDEMApplication):

@@ -1,0 +1,58 @@
+"""Study records (``automate.record_or_results``): a completed case's
+results are kept, thinned, in ``docs/records`` and read back when the run's
+outputs are gone (another session, another machine)."""
+
+import json
+import sys
+
+from conftest import ROOT
+
+
+def test_completed_case_is_recorded_and_read_back(tmp_path, monkeypatch):
+    sys.path.insert(0, ROOT)
+    import automate
+    monkeypatch.setattr(automate, 'RECORD_DIR', str(tmp_path / 'records'))
+    case_dir = tmp_path / 'study' / 'paddle_rho_1050_v1'
+    case_dir.mkdir(parents=True)
+    res = {'status': 'completed', 'code_version': 'abc1234',
+           'errors': {'final_lacey_index': 0.9},
+           'curves': {'mixing': {'t': list(range(25))},
+                      'stirrer': {'t': list(range(25)),
+                                  'power': [2.0 * k for k in range(25)]}}}
+    (case_dir / 'results.json').write_text(json.dumps(res))
+
+    class Case:
+        def input_path(self, *args):
+            return str(case_dir.joinpath(*args))
+
+    got, source = automate.record_or_results('study', 'paddle_rho_1050_v1',
+                                             Case())
+    assert (got, source) == (res, 'run')
+    record = tmp_path / 'records' / 'study' / 'paddle_rho_1050_v1.json'
+    kept = json.loads(record.read_text())
+    assert kept['curves']['mixing']['t'] == list(range(25))
+    assert kept['curves']['stirrer']['t'] == [0, 10, 20]
+    assert kept['curves']['stirrer']['power'] == [0.0, 20.0, 40.0]
+
+    (case_dir / 'results.json').unlink()
+    got, source = automate.record_or_results('study', 'paddle_rho_1050_v1',
+                                             Case())
+    assert source == 'record' and got == kept
+    assert automate.record_or_results('study', 'paddle_rho_1500_v1',
+                                      Case()) == (None, None)
+
+
+def test_stopped_case_is_not_recorded(tmp_path, monkeypatch):
+    sys.path.insert(0, ROOT)
+    import automate
+    monkeypatch.setattr(automate, 'RECORD_DIR', str(tmp_path / 'records'))
+    (tmp_path / 'results.json').write_text(json.dumps(
+        {'status': 'unstable', 'curves': {}}))
+
+    class Case:
+        def input_path(self, *args):
+            return str(tmp_path.joinpath(*args))
+
+    got, source = automate.record_or_results('study', 'x', Case())
+    assert source == 'run' and got['status'] == 'unstable'
+    assert not (tmp_path / 'records').exists()
