@@ -20,6 +20,10 @@ particle count and the step do not change during a run.
 
     python benchmarks/stirred_tank_profile.py [--steps 300] [--stirrer
         impeller] [--speed 3]
+    python benchmarks/stirred_tank_profile.py --dim 3 --steps 40
+
+``--dim 3`` profiles ``examples/stirred_tank_3d.py`` (its impeller, at its
+default tip speed unless ``--speed`` is given) instead.
 """
 
 import argparse
@@ -95,14 +99,25 @@ def python_times(stats):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument('--steps', type=int, default=300)
-    parser.add_argument('--stirrer', default='paddle')
-    parser.add_argument('--speed', type=float, default=3.0)
+    parser.add_argument('--stirrer', default='paddle',
+                        help='2D only: paddle or impeller.')
+    parser.add_argument('--speed', type=float, default=None,
+                        help='Stirrer speed [m/s]; default 3 in 2D, the '
+                        "example's own in 3D.")
+    parser.add_argument('--dim', type=int, choices=(2, 3), default=2)
     args = parser.parse_args()
-    module = load_example('stirred_tank_mixing.py')
     out = tempfile.mkdtemp(prefix='stirred_profile_')
-    app = module.StirredTankMixing()
-    app.setup(['-d', out, '--stirrer', args.stirrer, '--speed',
-               str(args.speed), '--n-frames', '1'])
+    argv = ['-d', out, '--n-frames', '1']
+    if args.dim == 2:
+        app = load_example('stirred_tank_mixing.py').StirredTankMixing()
+        argv += ['--stirrer', args.stirrer, '--speed',
+                 str(3.0 if args.speed is None else args.speed)]
+    else:
+        app = load_example('stirred_tank_3d.py').StirredTank3D()
+        args.stirrer = 'impeller'
+        if args.speed is not None:
+            argv += ['--speed', str(args.speed)]
+    app.setup(argv)
     dt = app.solver.dt
     app.solver.tf = args.steps * dt
     app.body_history = BodyHistory()
@@ -116,9 +131,10 @@ def main():
     parts.update(python_times(pstats.Stats(profile)))
     parts['rest'] = wall - sum(parts.values())
     n = sum(pa.get_number_of_particles() for pa in app.particles)
-    print('stirred tank (%s, %g m/s, D/dx = %g): %d particles, dt = %.3e s, '
-          '%d steps in %.1f s (%.1f ms a step)' % (
-              args.stirrer, args.speed, app.options.d_dx, n, dt, steps, wall,
+    print('stirred tank (%dD, %s, %g m/s, D/dx = %g): %d particles, '
+          'dt = %.3e s, %d steps in %.1f s (%.1f ms a step)' % (
+              args.dim, args.stirrer, app.options.speed, app.options.d_dx,
+              n, dt, steps, wall,
               1e3 * wall / steps))
     print('projected wall time per simulated second: %.0f s'
           % (wall / steps / dt))
