@@ -61,18 +61,16 @@ class FluidForceOnBody(Equation):
     :math:`\bar{\mathbf{x}}_d` and :math:`\mathbf{G}_d` of the implicit
     dummy acceleration (module docstring), with ``wij`` from
     :class:`sph_dem.walls.AdamiWallState`. With ``r0`` > 0, also the
-    reaction of :class:`sph_dem.walls.BoundaryRepulsion` (gated by the
-    fluid's pressure with ``p_gate`` > 0, as there).
+    reaction of :class:`sph_dem.walls.BoundaryRepulsion`.
     """
 
     def __init__(self, dest, sources, nu=0.0, alpha=0.0, c0=0.0,
-                 eta=VISCOUS_ETA, r0=0.0, p_gate=0.0):
+                 eta=VISCOUS_ETA, r0=0.0):
         self.nu = nu
         self.alpha = alpha
         self.c0 = c0
         self.eta = eta
         self.r0 = r0
-        self.p_gate = p_gate
         super().__init__(dest, sources)
 
     def initialize(self, d_idx, d_xbar_x, d_xbar_y, d_xbar_z, d_gp_x,
@@ -118,8 +116,6 @@ class FluidForceOnBody(Equation):
         if RIJ < self.r0 and RIJ > 1e-12:
             s = 1.0 - RIJ / self.r0
             rep = s_m[s_idx] * self.c0 * self.c0 * s * s / (self.r0 * RIJ)
-            if self.p_gate > 0.0:
-                rep *= min(1.0, max(0.0, 1.0 - s_p[s_idx] / self.p_gate))
             d_fx[d_idx] += rep * XIJ[0]
             d_fy[d_idx] += rep * XIJ[1]
             d_fz[d_idx] += rep * XIJ[2]

@@ -165,10 +165,6 @@ class SPHDEMScheme(Scheme):
         particles over h (:class:`sph_dem.walls.BoundaryRepulsion`); 0
         drops it. The default, 0.75 spacings at h = 1.2 dx, reaches a fluid
         particle at the wall face between two wall particles.
-    repulsion_gate : float or None
-        Fluid pressure over :math:`\rho_0 c_0^2` above which the safeguard
-        is off; it fades from full at zero pressure. None (default): it
-        acts at any pressure.
     gravity : sequence of 3 floats
         Body force per unit mass [m/s^2]; all zero drops the term.
     u_max : float
@@ -187,7 +183,7 @@ class SPHDEMScheme(Scheme):
                  rho0=None,
                  c0=None, h0=None, nu=0.0, alpha=0.0, delta=0.1,
                  gravity=(0.0, 0.0, 0.0), u_max=None, kernel='QuinticSpline',
-                 contact=None, repulsion=0.625, repulsion_gate=None):
+                 contact=None, repulsion=0.625):
         self.fluids = list(fluids)
         self.walls = list(walls)
         self.spheres = list(spheres)
@@ -202,7 +198,6 @@ class SPHDEMScheme(Scheme):
         self.kernel = kernel
         self.contact = contact
         self.repulsion = repulsion
-        self.repulsion_gate = repulsion_gate
         self.rigid_bodies = list(rigid_bodies)
         self.bodies = []
         self.solver = None
@@ -231,11 +226,6 @@ class SPHDEMScheme(Scheme):
         require_non_negative('repulsion', self.repulsion, 'Use 0 to switch '
                              'the no-penetration safeguard off, 0.625 is '
                              'the default.')
-        if self.repulsion_gate is not None:
-            require_positive('repulsion_gate', self.repulsion_gate,
-                             'It is a pressure over rho0 c0^2 (0.01 is '
-                             'about the dynamic pressure at c0/10); leave it '
-                             'out to keep the safeguard at any pressure.')
         require_choice('kernel', self.kernel, KERNELS)
         if len(self.gravity) != 3:
             raise ValueError('gravity must have 3 components, got %r'
@@ -266,20 +256,13 @@ class SPHDEMScheme(Scheme):
                 default=None,
                 help='Range of the no-penetration safeguard over h (0 '
                 'switches it off).')
-            group.add_argument(
-                '--repulsion-gate', action='store', type=float,
-                dest='repulsion_gate', default=None,
-                help='Fluid pressure over rho0 c0^2 above which the '
-                'safeguard is off (it fades from full at zero pressure); '
-                'default: it acts at any pressure.')
         group.add_argument(
             '--kernel', action='store', type=str, dest='kernel', default=None,
             help='SPH kernel, one of %s.' % ', '.join(KERNELS))
 
     def consume_user_options(self, options):
         given = {k: getattr(options, k, None)
-                 for k in ('alpha', 'delta', 'kernel', 'repulsion',
-                           'repulsion_gate')}
+                 for k in ('alpha', 'delta', 'kernel', 'repulsion')}
         self.configure(**{k: v for k, v in given.items() if v is not None})
 
     # ------------------------------------------------------------------
@@ -407,8 +390,7 @@ class SPHDEMScheme(Scheme):
                     eqs.append(FluidForceOnBody(
                         dest=b, sources=self.fluids, nu=self.nu,
                         alpha=self.alpha, c0=self.c0,
-                        r0=self.repulsion * self.h0,
-                        p_gate=self._repulsion_gate_pressure()))
+                        r0=self.repulsion * self.h0))
                 if self.spheres:
                     eqs.append(HertzSurfaceReaction(
                         dest=b, sources=self.spheres, dim=self.dim,
@@ -416,12 +398,6 @@ class SPHDEMScheme(Scheme):
                             self.contact.wall_restitution)))
             groups.append(Group(equations=eqs))
         return groups
-
-    def _repulsion_gate_pressure(self):
-        """The safeguard's gate pressure [Pa]; 0: not gated."""
-        if self.repulsion_gate is None:
-            return 0.0
-        return self.repulsion_gate * self.rho0 * self.c0 ** 2
 
     def _momentum_equations(self):
         boundaries = self.walls + self.rigid_bodies
@@ -441,8 +417,7 @@ class SPHDEMScheme(Scheme):
             if boundaries and self.repulsion > 0.0:
                 eqs.append(BoundaryRepulsion(
                     dest=f, sources=boundaries, c0=self.c0,
-                    r0=self.repulsion * self.h0,
-                    p_gate=self._repulsion_gate_pressure()))
+                    r0=self.repulsion * self.h0))
             if any(self.gravity):
                 gx, gy, gz = self.gravity
                 eqs.append(BodyForce(dest=f, sources=None, gx=gx, gy=gy,

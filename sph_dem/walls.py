@@ -104,27 +104,17 @@ class BoundaryRepulsion(Equation):
     first wall layer's line at 2.8 s. The stiffness
     :math:`2c_0^2/r_0^2` keeps it stable at the acoustic time step. :class:`sph_dem.coupling.FluidForceOnBody` gives
     bodies its reaction.
-
-    With ``p_gate`` > 0 the push is multiplied by
-    :math:`g(p_a) = \min(1, \max(0, 1 - p_a/p_\mathrm{gate}))`: full where
-    the fluid particle's pressure is zero or negative, where Adami's
-    pressure cannot hold it, and off above :math:`p_\mathrm{gate}`, where it
-    can. Ungated, the safeguard also pushes the compressed, disordered
-    fluid in front of a moving body and brakes it (docs/validation.md).
     """
 
-    def __init__(self, dest, sources, c0, r0, p_gate=0.0):
+    def __init__(self, dest, sources, c0, r0):
         self.c0sq = c0 * c0
         self.r0 = r0
-        self.p_gate = p_gate
         super().__init__(dest, sources)
 
-    def loop(self, d_idx, s_idx, d_p, d_au, d_av, d_aw, XIJ, RIJ):
+    def loop(self, d_idx, s_idx, d_au, d_av, d_aw, XIJ, RIJ):
         if RIJ < self.r0 and RIJ > 1e-12:
             s = 1.0 - RIJ / self.r0
             f = self.c0sq * s * s / (self.r0 * RIJ)
-            if self.p_gate > 0.0:
-                f *= min(1.0, max(0.0, 1.0 - d_p[d_idx] / self.p_gate))
             d_au[d_idx] += f * XIJ[0]
             d_av[d_idx] += f * XIJ[1]
             d_aw[d_idx] += f * XIJ[2]

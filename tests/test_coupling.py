@@ -43,7 +43,8 @@ def _array(name, data, props):
     return pa
 
 
-def _evaluate(p_gate=0.0):
+@pytest.fixture(scope='module')
+def evaluated():
     fluid = _array('fluid', FLUID, FLUID_PROPS)
     member = _array('member', MEMBER, MEMBER_PROPS[:-1] + IMMERSED_PROPS)
     groups = [
@@ -51,18 +52,12 @@ def _evaluate(p_gate=0.0):
                MonaghanArtificialViscosity('fluid', ['member'], alpha=ALPHA,
                                            c0=C0),
                LaminarViscosityGhost('fluid', ['member'], nu=NU),
-               BoundaryRepulsion('fluid', ['member'], c0=C0, r0=R0,
-                                 p_gate=p_gate)]),
+               BoundaryRepulsion('fluid', ['member'], c0=C0, r0=R0)]),
         Group([FluidForceOnBody('member', ['fluid'], nu=NU, alpha=ALPHA,
-                                c0=C0, r0=R0, p_gate=p_gate)]),
+                                c0=C0, r0=R0)]),
     ]
     SPHEvaluator([fluid, member], groups, dim=2, kernel=KERNEL).evaluate()
     return fluid, member
-
-
-@pytest.fixture(scope='module')
-def evaluated():
-    return _evaluate()
 
 
 def _pairs():
@@ -118,27 +113,6 @@ def test_fluid_force_on_body_by_hand(evaluated):
                                xbar[:, :2], rtol=1e-10)
     np.testing.assert_allclose(np.c_[member.gp_x, member.gp_y], gp[:, :2],
                                rtol=1e-10)
-
-
-def test_gated_repulsion_fades_with_the_fluid_pressure(evaluated):
-    """With ``p_gate``, the push on a fluid particle (and its reaction on
-    the member) is scaled by 1 - p/p_gate, clipped to [0, 1]."""
-    p_gate = 1000.0
-    fluid, member = _evaluate(p_gate)
-    _, ungated = evaluated
-    ((d, f, xdf, r),) = [(d, f, xdf, r) for d, f, xdf, r, _, _ in _pairs()
-                         if r < R0]
-    gate = min(1.0, max(0.0, 1.0 - FLUID['p'][f] / p_gate))
-    assert 0.0 < gate < 1.0
-    push = FLUID['m'][f] * C0 ** 2 * (1 - r / R0) ** 2 / R0 * xdf / r
-    expected = np.c_[ungated.fx, ungated.fy]
-    expected[d] += (gate - 1.0) * push[:2]
-    np.testing.assert_allclose(np.c_[member.fx, member.fy], expected,
-                               rtol=1e-10)
-    on_fluid = (np.asarray(FLUID['m'])[:, None] *
-                np.c_[fluid.au, fluid.av]).sum(axis=0)
-    np.testing.assert_allclose(np.c_[member.fx, member.fy].sum(axis=0),
-                               -on_fluid, rtol=1e-10)
 
 
 def test_solid_body_keeps_the_layers_the_kernel_sees():

@@ -76,32 +76,6 @@ def test_no_safeguard_when_repulsion_is_zero_from_the_command_line():
     assert 'BoundaryRepulsion' in names(make(repulsion=0.5))
 
 
-def _repulsions(scheme):
-    eqs = scheme.get_equations()
-    stages = eqs.groups if hasattr(eqs, 'groups') else [eqs]
-    return [eq for groups in stages for group in groups
-            for eq in group.equations if type(eq).__name__ ==
-            'BoundaryRepulsion']
-
-
-def test_safeguard_gate_from_the_command_line_in_pascal():
-    """``--repulsion-gate`` is a pressure over rho0 c0^2: 0.01 at
-    rho0 = 1000, c0 = 20 gives 4 kPa; by default the safeguard is not
-    gated (p_gate 0)."""
-    import argparse
-    scheme = make()
-    parser = argparse.ArgumentParser()
-    scheme.add_user_options(parser)
-    scheme.consume_user_options(parser.parse_args(['--repulsion-gate',
-                                                   '0.01']))
-    (eq,) = _repulsions(scheme)
-    assert eq.p_gate == pytest.approx(4000.0)
-    (eq,) = _repulsions(make())
-    assert eq.p_gate == 0.0
-    with pytest.raises(ValueError, match='repulsion_gate'):
-        make(repulsion_gate=-1.0)
-
-
 def test_no_body_force_without_gravity():
     assert 'BodyForce' not in names(make(gravity=(0.0, 0.0, 0.0)))
 
