@@ -129,6 +129,13 @@ class SPHDEMApplication(Application):
             print('sph_dem: removed outputs written after step %d: %s'
                   % (self.solver.count, ', '.join(stale)))
 
+    def solve(self):
+        """PySPH's solve, with the clock of :meth:`run_time` started (also
+        for a caller that solves without :meth:`run`, as the benchmarks
+        do)."""
+        self._start = time.perf_counter()
+        super().solve()
+
     def run_time(self):
         """Wall time of the solve so far, over all resumed parts."""
         return self._run_time_before + time.perf_counter() - self._start
@@ -181,7 +188,6 @@ class SPHDEMApplication(Application):
         # The code that runs, named in results.json (the tree may change
         # during a long run).
         self.code_version = git_version()
-        self._start = time.perf_counter()
         try:
             try:
                 self.solve()
