@@ -56,3 +56,19 @@ def test_stopped_case_is_not_recorded(tmp_path, monkeypatch):
     got, source = automate.record_or_results('study', 'x', Case())
     assert source == 'run' and got['status'] == 'unstable'
     assert not (tmp_path / 'records').exists()
+
+
+def test_results_name_the_code_that_made_them(tmp_path):
+    import subprocess
+
+    from sph_dem.analysis import git_version, write_results
+    head = subprocess.run(['git', 'rev-parse', 'HEAD'], cwd=ROOT,
+                          capture_output=True, text=True).stdout.strip()
+    assert len(head) == 40 and git_version().startswith(head)
+    path = write_results(str(tmp_path), 'case', {}, {}, {}, {})
+    with open(path) as f:
+        assert json.load(f)['code_version'] == git_version()
+    path = write_results(str(tmp_path), 'case', {}, {}, {}, {},
+                         code_version='abc')
+    with open(path) as f:
+        assert json.load(f)['code_version'] == 'abc'
