@@ -35,7 +35,16 @@ def results(case):
 RECORD_DIR = os.path.join('docs', 'records')
 
 
-def record_or_results(problem, name, case, thin=('stirrer',), every=10):
+def same_options(res, opts):
+    """Whether results were made with the case's options ``opts`` (automan
+    keyword arguments: None for a flag, given as True)."""
+    given = res.get('parameters', {})
+    return all(given.get(k) == (True if v is None else v)
+               for k, v in opts.items())
+
+
+def record_or_results(problem, name, case, thin=('stirrer',), every=10,
+                      opts=None):
     """A case's results: from its run here, or else from its record.
 
     A completed run's ``results.json`` is kept, with the curves named in
@@ -45,11 +54,16 @@ def record_or_results(problem, name, case, thin=('stirrer',), every=10):
     outlive it; the records let the study's table and summary figures
     gather cases run in different sessions. Each record names the code that
     made it (``code_version``). Returns ``(results, source)`` with source
-    'run' or 'record', or ``(None, None)`` when the case has neither.
+    'run' or 'record', or ``(None, None)`` when the case has neither. A
+    run or record made with options other than the case's ``opts`` (the
+    study's design changed since) is neither kept nor used: ``(results,
+    'outdated run')`` or ``(results, 'outdated record')``.
     """
     record = os.path.join(RECORD_DIR, problem, name + '.json')
     if os.path.exists(case.input_path('results.json')):
         res = results(case)
+        if opts is not None and not same_options(res, opts):
+            return res, 'outdated run'
         if res['status'] == 'completed':
             kept = dict(res, curves={
                 k: ({a: v[::every] for a, v in c.items()} if k in thin else c)
@@ -60,7 +74,10 @@ def record_or_results(problem, name, case, thin=('stirrer',), every=10):
         return res, 'run'
     if os.path.exists(record):
         with open(record) as f:
-            return json.load(f), 'record'
+            res = json.load(f)
+        if opts is not None and not same_options(res, opts):
+            return res, 'outdated record'
+        return res, 'record'
     return None, None
 
 
@@ -679,12 +696,16 @@ class StirredTankStudy(PySPHProblem):
                 if stirrer == 'impeller' and pop != 'rho_1050':
                     continue
                 for v in self.speeds:
-                    # At 5 m/s the jets on the end walls overtop them: the
-                    # tank is closed at the wall top; the jets reach 15 m/s,
+                    # The paddle's strokes drive jets up the end walls that
+                    # overtop them at 5 m/s, and at 3 m/s too (the mixed
+                    # population at 7.2 s): its tank is closed at the wall
+                    # top. The impeller's surface stays below 2.1 m of the
+                    # 4.95 m walls (3 m/s). At 5 m/s the jets reach 15 m/s,
                     # so the sound speed is doubled (docs/stirred_tank.md).
-                    lid = dict(lid=None, c0=100) if v >= 5 else {}
+                    lid = dict(lid=None) if stirrer == 'paddle' else {}
+                    c0 = dict(c0=100) if v >= 5 else {}
                     yield '%s_%s_v%d' % (stirrer, pop, v), dict(
-                        stirrer=stirrer, speed=v, **opts, **lid)
+                        stirrer=stirrer, speed=v, **opts, **lid, **c0)
 
     def setup(self):
         self.cases = [Simulation(self.input_path(name),
@@ -702,9 +723,10 @@ class StirredTankStudy(PySPHProblem):
         self.make_output_dir()
         final, rows, series = {}, [], {}
         for (name, opts), case in zip(self._runs(), self.cases):
-            res, source = record_or_results(self.get_name(), name, case)
-            if res is None:
-                rows.append([name, 'not run'] + [''] * 12)
+            res, source = record_or_results(self.get_name(), name, case,
+                                            opts=opts)
+            if res is None or source.startswith('outdated'):
+                rows.append([name, 'not run', source or ''] + [''] * 11)
                 continue
             if res['status'] != 'completed':
                 rows.append([name, res['status'], source,

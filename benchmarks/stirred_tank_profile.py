@@ -20,7 +20,7 @@ particle count and the step do not change during a run.
 
     python benchmarks/stirred_tank_profile.py [--steps 300] [--stirrer
         impeller] [--speed 3]
-    python benchmarks/stirred_tank_profile.py --dim 3 --steps 40
+    python benchmarks/stirred_tank_profile.py --dim 3 --steps 40 [--openmp]
 
 ``--dim 3`` profiles ``examples/stirred_tank_3d.py`` (its impeller, at its
 default tip speed unless ``--speed`` is given) instead.
@@ -105,9 +105,12 @@ def main():
                         help='Stirrer speed [m/s]; default 3 in 2D, the '
                         "example's own in 3D.")
     parser.add_argument('--dim', type=int, choices=(2, 3), default=2)
+    parser.add_argument('--openmp', action='store_true',
+                        help="PySPH's --openmp (threads: OMP_NUM_THREADS).")
     args = parser.parse_args()
     out = tempfile.mkdtemp(prefix='stirred_profile_')
-    argv = ['-d', out, '--n-frames', '1']
+    argv = ['-d', out, '--n-frames', '1'] + (['--openmp'] if args.openmp
+                                             else [])
     if args.dim == 2:
         app = load_example('stirred_tank_mixing.py').StirredTankMixing()
         argv += ['--stirrer', args.stirrer, '--speed',

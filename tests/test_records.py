@@ -42,6 +42,35 @@ def test_completed_case_is_recorded_and_read_back(tmp_path, monkeypatch):
                                       Case()) == (None, None)
 
 
+def test_results_with_other_options_are_neither_kept_nor_used(tmp_path,
+                                                              monkeypatch):
+    """The study's design changed (here: a lid added): a run or a record
+    made with the old options does not count for the case."""
+    sys.path.insert(0, ROOT)
+    import automate
+    monkeypatch.setattr(automate, 'RECORD_DIR', str(tmp_path / 'records'))
+    opts = dict(stirrer='paddle', speed=3, lid=None)
+    old = {'status': 'completed', 'curves': {},
+           'parameters': {'stirrer': 'paddle', 'speed': 3.0, 'lid': False}}
+    (tmp_path / 'results.json').write_text(json.dumps(old))
+
+    class Case:
+        def input_path(self, *args):
+            return str(tmp_path.joinpath(*args))
+
+    assert automate.record_or_results('study', 'x', Case(), opts=opts)[1] \
+        == 'outdated run'
+    assert not (tmp_path / 'records').exists()
+    automate.record_or_results('study', 'x', Case())      # kept
+    (tmp_path / 'results.json').unlink()
+    assert automate.record_or_results('study', 'x', Case(), opts=opts)[1] \
+        == 'outdated record'
+    new = dict(old, parameters=dict(old['parameters'], lid=True))
+    (tmp_path / 'results.json').write_text(json.dumps(new))
+    assert automate.record_or_results('study', 'x', Case(), opts=opts) == \
+        (new, 'run')
+
+
 def test_stopped_case_is_not_recorded(tmp_path, monkeypatch):
     sys.path.insert(0, ROOT)
     import automate
