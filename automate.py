@@ -43,13 +43,15 @@ def same_options(res, opts):
                for k, v in opts.items())
 
 
-def record_or_results(problem, name, case, thin=('stirrer',), every=10,
+def record_or_results(problem, name, case, thin=('stirrer', 'mixing'),
+                      every=10,
                       opts=None):
     """A case's results: from its run here, or else from its record.
 
     A completed run's ``results.json`` is kept, with the curves named in
     ``thin`` thinned to every ``every``-th point, as the committed record
-    ``docs/records/<problem>/<name>.json``. Study cases take hours each, more
+    ``docs/records/<problem>/<name>.json`` (its summary numbers are
+    from the full series). Study cases take hours each, more
     than one session of this machine, and the outputs of a session do not
     outlive it; the records let the study's table and summary figures
     gather cases run in different sessions. Each record names the code that

@@ -30,7 +30,7 @@ def test_completed_case_is_recorded_and_read_back(tmp_path, monkeypatch):
     assert (got, source) == (res, 'run')
     record = tmp_path / 'records' / 'study' / 'paddle_rho_1050_v1.json'
     kept = json.loads(record.read_text())
-    assert kept['curves']['mixing']['t'] == list(range(25))
+    assert kept['curves']['mixing']['t'] == [0, 10, 20]
     assert kept['curves']['stirrer']['t'] == [0, 10, 20]
     assert kept['curves']['stirrer']['power'] == [0.0, 20.0, 40.0]
 
