@@ -44,8 +44,7 @@ def same_options(res, opts):
 
 
 def record_or_results(problem, name, case, thin=('stirrer', 'mixing'),
-                      every=10,
-                      opts=None):
+                      every=10, opts=None):
     """A case's results: from its run here, or else from its record.
 
     A completed run's ``results.json`` is kept, with the curves named in
@@ -63,24 +62,22 @@ def record_or_results(problem, name, case, thin=('stirrer', 'mixing'),
     """
     record = os.path.join(RECORD_DIR, problem, name + '.json')
     if os.path.exists(case.input_path('results.json')):
-        res = results(case)
-        if opts is not None and not same_options(res, opts):
-            return res, 'outdated run'
-        if res['status'] == 'completed':
-            kept = dict(res, curves={
-                k: ({a: v[::every] for a, v in c.items()} if k in thin else c)
-                for k, c in res['curves'].items()})
-            os.makedirs(os.path.dirname(record), exist_ok=True)
-            with open(record, 'w') as f:
-                json.dump(kept, f, indent=1)
-        return res, 'run'
-    if os.path.exists(record):
+        res, source = results(case), 'run'
+    elif os.path.exists(record):
         with open(record) as f:
-            res = json.load(f)
-        if opts is not None and not same_options(res, opts):
-            return res, 'outdated record'
-        return res, 'record'
-    return None, None
+            res, source = json.load(f), 'record'
+    else:
+        return None, None
+    if opts is not None and not same_options(res, opts):
+        return res, 'outdated ' + source
+    if source == 'run' and res['status'] == 'completed':
+        kept = dict(res, curves={
+            k: ({a: v[::every] for a, v in c.items()} if k in thin else c)
+            for k, c in res['curves'].items()})
+        os.makedirs(os.path.dirname(record), exist_ok=True)
+        with open(record, 'w') as f:
+            json.dump(kept, f, indent=1)
+    return res, source
 
 
 def resume_if_stopped(path):
