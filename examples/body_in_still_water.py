@@ -8,7 +8,7 @@ down, then released (released at once, the neutral body picks up about
 1.5e-3 m/s from them and drifts by 0.016 D in 1 s; after 0.3 s of
 settling 0.012 D, after 1 s 0.009 D, at D/dx = 8). Artificial viscosity
 alpha = 0.1 damps those waves. Checked: the fluid force on the
-body against Archimedes, rho_f g V, over the second half of the run; a
+body against Archimedes, rho_f g V (V the body's lattice fill), over the second half of the run; a
 neutrally buoyant body must stay put (drift of its centre after release,
 / D) and, being symmetric and torque-free, must not start turning (largest
 angle).
@@ -29,8 +29,8 @@ import numpy as np
 
 from sph_dem.analysis import BodyHistory, fluid_inside_body
 from sph_dem.app import SPHDEMApplication
-from sph_dem.geometry import (disk_mass_properties, particle_array, shrunk,
-                              solid_body, still_water_tank)
+from sph_dem.geometry import (particle_array, round_body, shrunk, solid_body,
+                              still_water_tank)
 from sph_dem.body_contact import BodyContact
 from sph_dem.materials import Material
 from sph_dem.scheme import PlaneWall, SPHDEMScheme
@@ -105,19 +105,29 @@ class BodyInStillWater(SPHDEMApplication):
             return (np.abs(x - cx) < half) & (np.abs(y - cy) < half)
         return (x - cx) ** 2 + (y - cy) ** 2 < half ** 2
 
+    def body(self, layers):
+        """Dummy particles and mass properties; a disk's are those of its
+        lattice fill, the body the fluid sees (sph_dem.geometry.round_body).
+        """
+        o = self.options
+        c = np.array(self.centre())
+        if o.shape == 'disk':
+            return round_body(c, 0.5 * SIDE, o.dx, layers, o.ratio * RHO0)
+        return solid_body(self.inside, c - 0.5 * SIDE, c + 0.5 * SIDE, o.dx,
+                          layers, o.ratio * RHO0, origin=(0.0, 0.0))
+
+    def body_volume(self):
+        """The volume the fluid's buoyancy acts on: the body's fill."""
+        layers = wall_layers(self.scheme.get_kernel(), self.options.hdx)
+        return self.body(layers)[1].mass / (self.options.ratio * RHO0)
+
     def create_particles(self):
         o = self.options
         dx, layers = o.dx, wall_layers(self.scheme.get_kernel(), o.hdx)
         fluid, wall = still_water_tank(dx, WIDTH, DEPTH, 1.2 * DEPTH, o.hdx,
                                        layers, RHO0, self.scheme.c0, G,
                                        exclude=self.inside)
-        c = np.array(self.centre())
-        body_xy, mass = solid_body(self.inside, c - 0.5 * SIDE,
-                                   c + 0.5 * SIDE, dx, layers,
-                                   o.ratio * RHO0, origin=(0.0, 0.0))
-        if o.shape == 'disk':
-            mass = disk_mass_properties(mass.centre, 0.5 * SIDE,
-                                        o.ratio * RHO0, 2)
+        body_xy, mass = self.body(layers)
         body = particle_array('body', body_xy, dx, RHO0, o.hdx,
                               body_id=np.zeros(body_xy[0].size, int))
         self.scheme.setup_properties([fluid, wall, body])
@@ -143,24 +153,21 @@ class BodyInStillWater(SPHDEMApplication):
             'bodies': ((0.0, 0.0), (WIDTH, DEPTH * 2))})
         return [fluid, wall, body, self.bodies.array]
 
-    def volume(self):
-        return SIDE ** 2 if self.options.shape == 'square' else \
-            np.pi * SIDE ** 2 / 4
-
     def post_process(self, info_fname):
         self.read_info(info_fname)
         h = BodyHistory.load(self.body_history_file)
         t = h['t']
         late = t >= 0.5 * t[-1]
-        buoyancy = RHO0 * G * self.volume()
+        buoyancy = RHO0 * G * self.body_volume()
         fy = h['F_members'][:, 0, 1]
-        free = t >= self.options.settle
+        free = t >= min(self.options.settle, t[-1])   # after release
         x = h['x'][:, 0, :2]
         angle = np.concatenate([[0.0], np.cumsum(
             0.5 * (h['omega'][1:, 0, 2] + h['omega'][:-1, 0, 2]) *
             np.diff(t))])
         errors = {
             'final_height_over_D': float(x[-1, 1] / SIDE),
+            'final_vertical_velocity': float(h['v'][-1, 0, 1]),
             'fluid_inside_body': fluid_inside_body(
                 self.output_dir, self.fname,
                 shrunk(self.inside, 0.5 * self.options.dx, 2),

@@ -39,8 +39,8 @@ from scipy.spatial import cKDTree
 from sph_dem.analysis import BodyHistory
 from sph_dem.app import StirredTankApplication
 from sph_dem.body_contact import Obstacle
-from sph_dem.geometry import (box_union, disk_mass_properties, lattice_box,
-                              particle_array, solid_body, still_water_tank,
+from sph_dem.geometry import (box_union, lattice_box, particle_array,
+                              round_body, solid_body, still_water_tank,
                               surface_normals)
 from sph_dem.mixing import mixing_series
 from sph_dem.scheme import PlaneWall, SPHDEMScheme
@@ -125,14 +125,11 @@ class StirredTank3D(StirredTankApplication):
                                        G, exclude=solid)
         coords, ids, masses = [[], [], []], [], []
         for k, c in enumerate(centres):
-            pts, _ = solid_body(
-                lambda x, y, z, c=c: ((x - c[0]) ** 2 + (y - c[1]) ** 2 +
-                                      (z - c[2]) ** 2 < r * r),
-                c - r, c + r, dx, layers, 1.0, origin=c - 0.5 * dx)
+            pts, mass = round_body(c, r, dx, layers, self.rho[pop[k]])
             for axis in range(3):
                 coords[axis].append(pts[axis])
             ids.append(np.full(pts[0].size, k))
-            masses.append(disk_mass_properties(c, r, self.rho[pop[k]], 3))
+            masses.append(mass)
         spheres = particle_array('spheres', [np.concatenate(c)
                                              for c in coords], dx, RHO0,
                                  o.hdx, body_id=np.concatenate(ids))

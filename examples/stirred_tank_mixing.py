@@ -55,8 +55,8 @@ import numpy as np
 from sph_dem.analysis import BodyHistory
 from sph_dem.app import StirredTankApplication
 from sph_dem.body_contact import Obstacle
-from sph_dem.geometry import (box_union, disk_mass_properties, lattice_box,
-                              particle_array, solid_body, still_water_tank,
+from sph_dem.geometry import (box_union, lattice_box, particle_array,
+                              round_body, solid_body, still_water_tank,
                               surface_normals)
 from sph_dem.mixing import mixing_series
 from sph_dem.rigid_body import MassProperties
@@ -195,18 +195,15 @@ class StirredTankMixing(StirredTankApplication):
                                        layers, RHO0, self.scheme.c0, G,
                                        exclude=in_stirrer_or_disk,
                                        closed=o.lid)
-        # Disks: dummy layers on lattices through their own centres.
+        # Disks: dummy layers on lattices through their own centres, with
+        # the mass of the fill the fluid sees (else density 1050 floats).
         coords, ids, masses = [[], []], [], []
-        for k, ((xc, yc), r) in enumerate(zip(centres, radius)):
-            pts, _ = solid_body(
-                lambda x, y: (x - xc) ** 2 + (y - yc) ** 2 < r * r,
-                (xc - r, yc - r), (xc + r, yc + r), dx, layers, 1.0,
-                origin=(xc - 0.5 * dx, yc - 0.5 * dx))
+        for k, (c, r) in enumerate(zip(centres, radius)):
+            pts, mass = round_body(c, r, dx, layers, self.rho[pop[k]])
             coords[0].append(pts[0])
             coords[1].append(pts[1])
             ids.append(np.full(pts[0].size, k))
-            masses.append(disk_mass_properties((xc, yc), r,
-                                               self.rho[pop[k]], 2))
+            masses.append(mass)
         disks = particle_array('disks', [np.concatenate(c) for c in coords],
                                dx, RHO0, o.hdx, body_id=np.concatenate(ids))
         st_xy, st_mass = solid_body(stir_inside, np.min(boxes, axis=(0, 1)),

@@ -197,9 +197,55 @@ def solid_body(inside, lo, hi, dx, layers, rho, origin=None):
     return coords, MassProperties(mass, tuple(full_centre), inertia)
 
 
+def round_body(centre, radius, dx, layers, rho):
+    """Dummy particles and mass properties of a disk (2D) or sphere (3D)
+    that is buoyed by the fluid's pressure.
+
+    The fluid sees a body as its lattice fill, the cells of the lattice
+    points inside it: a disk of D/dx = 5 held in still water feels a fluid
+    force of 1.068 rho_f g pi R^2, and its fill is 1.070 pi R^2 (1.023
+    against 1.019 at D/dx = 10; examples/body_in_still_water.py with
+    ``--settle`` beyond ``--tf``). With the exact mass rho pi R^2 such a
+    disk of density 1050 is lighter than the water it displaces, and rose.
+    So the mass properties are the fill's (:func:`solid_body`), and the
+    density ratio is the one asked for.
+
+    The lattice goes through the centre or half a spacing off it in each
+    axis, mirror-symmetric about the centre either way (the fill's centre
+    of mass is the centre); of these the one whose fill is nearest the
+    exact volume is used, so that the body the fluid sees is as near the
+    contact sphere of ``radius`` as the lattice allows (at D/dx = 5 its
+    volume is 7 % larger in 2D, at D/dx = 10 2 %). Returns ``(coords,
+    MassProperties)`` as :func:`solid_body`.
+    """
+    from itertools import product
+    centre = np.asarray(centre, float)
+    dim = centre.size
+    exact = np.pi * radius ** 2 if dim == 2 else 4.0 / 3.0 * np.pi * \
+        radius ** 3
+
+    def inside(*x):
+        # Lattice points on the surface itself are left out, all of them:
+        # round-off would otherwise take some and not their mirror images.
+        return sum((xi - ci) ** 2 for xi, ci in zip(x, centre)) < \
+            radius ** 2 * (1.0 - 1e-9)
+    best = None
+    for shift in product((0.0, 0.5), repeat=dim):
+        coords, mass = solid_body(inside, centre - radius, centre + radius,
+                                  dx, layers, rho, origin=centre + (
+                                      np.array(shift) - 0.5) * dx)
+        miss = abs(mass.mass / rho - exact)
+        if best is None or miss < best[0] - 1e-12 * exact:
+            best = (miss, coords, mass)
+    return best[1], best[2]
+
+
 def disk_mass_properties(centre, radius, rho, dim):
     """Exact mass properties of a solid disk (2D, per unit depth) or sphere
-    (3D), for a body whose lattice fill would be a few per cent off."""
+    (3D). For a body whose buoyancy is put into its gravity (a fluid without
+    gravity, as in the settling benchmarks) or whose inertia is what is
+    compared (water entry); a body buoyed by the fluid's pressure needs the
+    mass of its lattice fill instead (:func:`round_body`)."""
     from .rigid_body import MassProperties
     if dim == 2:
         mass = rho * np.pi * radius ** 2

@@ -13,7 +13,7 @@ from sph_dem.analysis import read_results
 from sph_dem.coupling import FluidForceOnBody
 from sph_dem.fluid import (LaminarViscosityGhost, MonaghanArtificialViscosity,
                            PressureGradient, VISCOUS_ETA)
-from sph_dem.geometry import solid_body
+from sph_dem.geometry import round_body, solid_body
 from sph_dem.integrator import KickDriftKickIntegrator, RigidBodyKDKIntegrator
 from sph_dem.walls import BoundaryRepulsion
 from sph_dem.rigid_body import RigidBodies
@@ -128,6 +128,25 @@ def test_solid_body_keeps_the_layers_the_kernel_sees():
     assert np.allclose(mass.centre, 0.0, atol=1e-15)
 
 
+def test_round_body_has_the_mass_of_the_fill_the_fluid_sees():
+    dx, rho = 0.02, 1050.0
+    # D/dx = 5: the lattice through the centre holds 21 points (1.07 of
+    # pi R^2), the one half a spacing off 16 (0.81): the first is nearer.
+    xy, mass = round_body((0.3, 0.4), 0.05, dx, 3, rho)
+    assert xy[0].size == 21
+    assert mass.mass == pytest.approx(rho * 21 * dx ** 2)
+    assert np.allclose(mass.centre, (0.3, 0.4, 0.0), atol=1e-12)
+    # R = 3 dx: through the centre, four points lie on the surface (25
+    # inside, 0.88); half a spacing off in y, 26 (0.92), centred.
+    xy, mass = round_body((0.3, 0.4), 0.06, dx, 3, rho)
+    assert mass.mass == pytest.approx(rho * 26 * dx ** 2)
+    assert np.allclose(mass.centre, (0.3, 0.4, 0.0), atol=1e-12)
+    # A sphere of R = 2.5 dx: 60 points (0.92) rather than 81 (1.24).
+    xyz, mass = round_body((0.3, 0.4, 0.5), 0.05, dx, 3, rho)
+    assert mass.mass == pytest.approx(rho * 60 * dx ** 3)
+    assert np.allclose(mass.centre, (0.3, 0.4, 0.5), atol=1e-12)
+
+
 def _members(name, body_id=None, **arrays):
     """A member array for RigidBodies without a scheme: the given full
     arrays, forces and body ids (all 0 unless given)."""
@@ -182,6 +201,20 @@ def test_heavy_body_resting_on_the_bottom_feels_its_buoyancy(run_example):
     assert e['buoyancy_rel'] < 0.02
     assert e['drift_over_D'] < 0.01
     assert e['fluid_inside_body'] == 0
+
+
+def test_light_disk_sinks_at_the_study_resolution(run_example):
+    """A disk of density 1050 at D/dx = 5, held 0.5 s, then free: it sinks
+    (0.034 m/s at 1 s; with the exact disk mass instead of its fill's it
+    rose at 0.01 m/s), and the fluid's force is the weight it balances."""
+    app = run_example('body_in_still_water', 'BodyInStillWater', '--shape',
+                      'disk', '--ratio', '1.05', '--dx', '0.02', '--settle',
+                      '0.5', '--tf', '1.0')
+    e = read_results(app.output_dir)['errors']
+    assert e['final_vertical_velocity'] < -0.025
+    assert e['fluid_inside_body'] == 0
+    # Nearly at its terminal speed, the disk's weight is 1.05 buoyancies.
+    assert 0.03 < e['buoyancy_rel'] < 0.06
 
 
 # ----------------------------------------------------------------------------
