@@ -32,8 +32,8 @@ import numpy as np  # noqa: E402
 
 from pysph.solver.application import Application  # noqa: E402
 
-from .analysis import (BodyHistory, git_version, run_summary,  # noqa: E402
-                       write_results)
+from .analysis import (BodyHistory, git_version, read_results,  # noqa: E402
+                       run_summary, write_results)
 from .checkpoint import (check_same_options, read_checkpoint,  # noqa: E402
                          remove_outputs_after, restore_checkpoint,
                          write_checkpoint)
@@ -225,10 +225,17 @@ class SPHDEMApplication(Application):
         return run_summary(self.output_dir, self.info_filename, self.fname)
 
     def save_results(self, errors, curves, **extra):
+        """Write results.json. Post-processing alone (``--post-process``)
+        keeps the code version of the run from its earlier results.json and
+        names its own as ``post_processed_with``."""
+        version = getattr(self, 'code_version', None)
+        earlier = os.path.join(self.output_dir, 'results.json')
+        if version is None and os.path.exists(earlier):
+            version = read_results(self.output_dir).get('code_version')
+            extra = dict(extra, post_processed_with=git_version())
         return write_results(self.output_dir, self.case, self.parameters(),
                              self._summary(), errors, curves,
-                             code_version=getattr(self, 'code_version', None),
-                             **extra)
+                             code_version=version, **extra)
 
 
 class StirredTankApplication(SPHDEMApplication):

@@ -66,14 +66,30 @@ def suspended_fraction(heights, radius, floor=0.0, clearance=0.1):
     return float(np.mean(heights - radius - floor > clearance * radius))
 
 
-def resting_fraction(velocities, rest_speed):
-    """Fraction of particles slower than ``rest_speed``: at rest on the
-    floor, on a wall or on other particles in a bed. A particle carried by
-    the fluid moves at least at about its settling speed, far above a small
-    ``rest_speed``."""
+def resting_fraction(positions, velocities, radius, rest_speed,
+                     clearance=0.1, floor=0.0, up=1):
+    """Fraction of particles at rest on the floor, directly or through
+    other resting particles (a bed): slower than ``rest_speed``, with the
+    bottom within ``clearance`` radii of the floor or of a resting
+    particle's surface. Slowness alone does not tell: in the model's water
+    a light particle settles slowly (density 1050, D/dx = 5: 0.037 m/s in
+    still water, the artificial viscosity's doing, docs/stirred_tank.md),
+    and one drifting alone in the fluid is not at rest."""
+    x = np.atleast_2d(np.asarray(positions, float))
     speed = np.linalg.norm(np.atleast_2d(np.asarray(velocities, float)),
                            axis=1)
-    return float(np.mean(speed < rest_speed))
+    radius = np.broadcast_to(np.asarray(radius, float), speed.shape)
+    reach = clearance * radius
+    slow = speed < rest_speed
+    rest = slow & (x[:, up] - radius - floor <= reach)
+    gap = np.linalg.norm(x[:, None, :] - x[None, :, :], axis=2) - \
+        radius[:, None] - radius[None, :]
+    while True:
+        carried = slow & ~rest & np.any((gap <= reach[:, None]) &
+                                        rest[None, :], axis=1)
+        if not carried.any():
+            return float(np.mean(rest))
+        rest |= carried
 
 
 def segregation_index(positions, is_a, length):
@@ -110,8 +126,8 @@ def mixing_series(positions, is_a, radius, lo, hi, cells, depth,
     ``(n_records, n, dim)``): Lacey index on ``cells`` over [lo, hi],
     spreads and mean height (axis ``up``), suspended fraction, the
     segregation of population A over ``depth`` and its layering; with
-    ``velocities`` (the same shape) the fraction resting, slower than
-    ``rest_speed``. Returns a dict of lists."""
+    ``velocities`` (the same shape) the fraction resting on the floor or in
+    a bed (:func:`resting_fraction`). Returns a dict of lists."""
     series = {k: [] for k in ('lacey', 'std_x', 'std_y', 'std_z', 'mean_up',
                               'suspended', 'resting', 'segregation',
                               'layering')}
@@ -125,8 +141,9 @@ def mixing_series(positions, is_a, radius, lo, hi, cells, depth,
         series['suspended'].append(suspended_fraction(
             x[:, up], radius, floor, clearance))
         if velocities is not None:
-            series['resting'].append(resting_fraction(velocities[record],
-                                                      rest_speed))
+            series['resting'].append(resting_fraction(
+                x, velocities[record], radius, rest_speed, clearance, floor,
+                up))
         series['segregation'].append(segregation_index(x, is_a, depth))
         series['layering'].append(layering_index(x[:, up], is_a))
     return {k: v for k, v in series.items() if v}

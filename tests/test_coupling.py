@@ -2,6 +2,9 @@
 equal and opposite to what the fluid feels; prescribed motion; a body in
 still water (buoyancy, no drift, no spin); the scheme's lean assembly."""
 
+import json
+import os
+
 import numpy as np
 import pytest
 from pysph.base.kernels import QuinticSpline
@@ -9,6 +12,7 @@ from pysph.base.utils import get_particle_array
 from pysph.sph.equation import Group
 from pysph.tools.sph_evaluator import SPHEvaluator
 
+from conftest import load_example
 from sph_dem.analysis import read_results
 from sph_dem.coupling import FluidForceOnBody
 from sph_dem.fluid import (LaminarViscosityGhost, MonaghanArtificialViscosity,
@@ -215,6 +219,21 @@ def test_light_disk_sinks_at_the_study_resolution(run_example):
     assert e['fluid_inside_body'] == 0
     # Nearly at its terminal speed, the disk's weight is 1.05 buoyancies.
     assert 0.03 < e['buoyancy_rel'] < 0.06
+    # Post-processing alone gives the same numbers and keeps the version of
+    # the code that ran (here marked), naming its own besides.
+    path = os.path.join(app.output_dir, 'results.json')
+    with open(path) as f:
+        res = json.load(f)
+    res['code_version'] = 'run-version'
+    with open(path, 'w') as f:
+        json.dump(res, f)
+    again = load_example('body_in_still_water').BodyInStillWater()
+    with pytest.raises(SystemExit):
+        again.run(['-q', '--post-process', app.info_filename])
+    res = read_results(app.output_dir)
+    assert res['errors'] == e
+    assert res['code_version'] == 'run-version'
+    assert res['post_processed_with']
 
 
 # ----------------------------------------------------------------------------

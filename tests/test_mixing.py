@@ -52,13 +52,22 @@ def test_dispersion_suspension_and_segregation():
     np.testing.assert_allclose(mean, [1.0, 0.55])
     # Radius 0.1: the two at y = 0.1 rest on the floor.
     assert suspended_fraction(x[:, 1], 0.1) == 0.5
-    # A bed two particles high (one resting on the other, both still) and
-    # one particle settling at 0.3 m/s: two of three at rest, though only
-    # one touches the floor.
-    bed = np.array([[0.0, 0.1], [0.0, 0.3], [1.0, 0.5]])
-    v = np.array([[0.0, 0.0], [0.001, 0.0], [0.0, -0.3]])
-    assert suspended_fraction(bed[:, 1], 0.1) == pytest.approx(2 / 3)
-    assert resting_fraction(v, 0.05) == pytest.approx(2 / 3)
+    # A bed two particles high (one resting on the other, both still), one
+    # particle settling at 0.3 m/s and one drifting at 0.01 m/s alone in the
+    # fluid: two of four at rest, though only one touches the floor.
+    bed = np.array([[0.0, 0.1], [0.0, 0.3], [1.0, 0.5], [2.0, 0.5]])
+    v = np.array([[0.0, 0.0], [0.001, 0.0], [0.0, -0.3], [0.0, -0.01]])
+    assert suspended_fraction(bed[:, 1], 0.1) == pytest.approx(3 / 4)
+    assert resting_fraction(bed, v, 0.1, 0.05) == pytest.approx(2 / 4)
+    # Lifted 0.02 (two tenths of a radius) off the floor, the bed floats.
+    assert resting_fraction(bed + [0.0, 0.02], v, 0.1, 0.05) == 0.0
+    # Raised by 0.011, the top particle is beyond 0.1 R = 0.01 of the lower
+    # one and does not rest; with a clearance of 0.12 R it does.
+    top = bed.copy()
+    top[1, 1] += 0.011
+    assert resting_fraction(top, v, 0.1, 0.05) == pytest.approx(1 / 4)
+    assert resting_fraction(top, v, 0.1, 0.05, clearance=0.12) == \
+        pytest.approx(2 / 4)
     is_a = np.array([True, True, False, False])
     assert segregation_index(x, is_a, 0.9) == pytest.approx(1.0)
     assert segregation_index(x, [True, False, False, True], 0.9) == 0.0

@@ -144,8 +144,9 @@ def test_stirred_tank_short_run_writes_its_study_outputs(run_example):
     mixing = res['curves']['mixing']
     assert mixing['lacey'][0] == pytest.approx(0.0, abs=1e-12)
     assert min(mixing['suspended']) == 1.0
-    # Released at rest, falling at g t = 0.5 m/s by 0.05 s.
-    assert (mixing['resting'][0], mixing['resting'][-1]) == (1.0, 0.0)
+    # Released at rest above the water: still at first, but on nothing, so
+    # none rests; by 0.05 s they fall at 0.5 m/s.
+    assert mixing['resting'][0] == mixing['resting'][-1] == 0.0
     # The paddle waits for 1 s: no power before it moves.
     assert np.abs(res['curves']['stirrer']['power']).max() == 0.0
     for name in ('mixing.png', 'mixing.gif', 'bodies.npz', 'stirrer.npz'):
