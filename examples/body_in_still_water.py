@@ -8,10 +8,10 @@ down, then released (released at once, the neutral body picks up about
 1.5e-3 m/s from them and drifts by 0.016 D in 1 s; after 0.3 s of
 settling 0.012 D, after 1 s 0.009 D, at D/dx = 8). Artificial viscosity
 alpha = 0.1 damps those waves. Checked: the fluid force on the
-body against Archimedes, rho_f g V (V the body's lattice fill), over the second half of the run; a
-neutrally buoyant body must stay put (drift of its centre after release,
-/ D) and, being symmetric and torque-free, must not start turning (largest
-angle).
+body against Archimedes, rho_f g V (V the body's lattice fill,
+sph_dem.geometry.round_body), over the second half of the run; a neutrally
+buoyant body must stay put (drift of its centre after release, / D) and,
+being symmetric and torque-free, must not start turning (largest angle).
 
 With ``--ratio`` far from 1 the body rises to the surface or sinks to the
 bottom, where it meets the walls through DEM contact

@@ -204,8 +204,8 @@ def round_body(centre, radius, dx, layers, rho):
     The fluid sees a body as its lattice fill, the cells of the lattice
     points inside it: a disk of D/dx = 5 held in still water feels a fluid
     force of 1.068 rho_f g pi R^2, and its fill is 1.070 pi R^2 (1.023
-    against 1.019 at D/dx = 10; examples/body_in_still_water.py with
-    ``--settle`` beyond ``--tf``). With the exact mass rho pi R^2 such a
+    against 1.019 at D/dx = 10 on the lattice half a spacing off the centre;
+    examples/body_in_still_water.py with ``--settle`` beyond ``--tf``). With the exact mass rho pi R^2 such a
     disk of density 1050 is lighter than the water it displaces, and rose.
     So the mass properties are the fill's (:func:`solid_body`), and the
     density ratio is the one asked for.
@@ -214,9 +214,10 @@ def round_body(centre, radius, dx, layers, rho):
     axis, mirror-symmetric about the centre either way (the fill's centre
     of mass is the centre); of these the one whose fill is nearest the
     exact volume is used, so that the body the fluid sees is as near the
-    contact sphere of ``radius`` as the lattice allows (at D/dx = 5 its
-    volume is 7 % larger in 2D, at D/dx = 10 2 %). Returns ``(coords,
-    MassProperties)`` as :func:`solid_body`.
+    contact sphere of ``radius`` as the lattice allows (a disk's fill is
+    7 % larger at D/dx = 5 and 0.7 % smaller at D/dx = 10; a sphere's 8 %
+    smaller at D/dx = 5). Returns ``(coords, MassProperties)`` as
+    :func:`solid_body`.
     """
     from itertools import product
     centre = np.asarray(centre, float)
