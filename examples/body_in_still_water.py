@@ -106,13 +106,14 @@ class BodyInStillWater(SPHDEMApplication):
         return (x - cx) ** 2 + (y - cy) ** 2 < half ** 2
 
     def body(self, layers):
-        """Dummy particles and mass properties; a disk's are those of its
-        lattice fill, the body the fluid sees (sph_dem.geometry.round_body).
-        """
+        """Dummy particles and mass properties, on the fluid's lattice; a
+        disk's are those of its lattice fill, the body the fluid sees
+        (sph_dem.geometry.round_body)."""
         o = self.options
         c = np.array(self.centre())
         if o.shape == 'disk':
-            return round_body(c, 0.5 * SIDE, o.dx, layers, o.ratio * RHO0)
+            return round_body(c, 0.5 * SIDE, o.dx, layers, o.ratio * RHO0,
+                              origin=(0.0, 0.0))
         return solid_body(self.inside, c - 0.5 * SIDE, c + 0.5 * SIDE, o.dx,
                           layers, o.ratio * RHO0, origin=(0.0, 0.0))
 

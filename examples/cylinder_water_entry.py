@@ -151,6 +151,9 @@ class CylinderWaterEntry(SPHDEMApplication):
                                   body_id=np.zeros(xy[0].size, int))
         self.scheme.setup_properties([cylinder])
         cylinder.v[:] = -o.speed
+        # The experiment's mass. The fill the fluid's buoyancy acts on is
+        # within 0.6 % of pi R^2 at D/dx = 20, 50 and 80 (1.0059, 1.0064,
+        # 0.9995), so once immersed the buoyancy is off by no more.
         mass = disk_mass_properties(centre, 0.5 * D, o.density, 2)
         contact = None
         if o.floor_contact:

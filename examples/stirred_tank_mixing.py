@@ -78,8 +78,9 @@ BLADE = (0.9, D)
 # disks, 2-3 to an occupied cell, the index jumps by up to 0.3 between
 # outputs; results.json also gives its mean over the last quarter of the run.
 LACEY = (10, 8)
-# A disk slower than this is at rest (on the bottom or in a bed): 0.05
-# sqrt(g D), 5 cm/s; a disk of density 1050 settles at about 0.3 m/s.
+# A disk slower than this that lies on the floor or on a resting disk is at
+# rest: 0.05 sqrt(g D), 5 cm/s (a disk of density 1050 settles at 3.7 cm/s
+# in the model's still water, so a disk is also asked for support).
 REST_SPEED = 0.05 * np.sqrt(G * D)
 
 

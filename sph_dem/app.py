@@ -226,13 +226,16 @@ class SPHDEMApplication(Application):
 
     def save_results(self, errors, curves, **extra):
         """Write results.json. Post-processing alone (``--post-process``)
-        keeps the code version of the run from its earlier results.json and
-        names its own as ``post_processed_with``."""
+        keeps the code version of the run from its earlier results.json
+        ('unknown' without one) and names its own as
+        ``post_processed_with``."""
         version = getattr(self, 'code_version', None)
-        earlier = os.path.join(self.output_dir, 'results.json')
-        if version is None and os.path.exists(earlier):
-            version = read_results(self.output_dir).get('code_version')
+        if version is None:     # post-processing alone
             extra = dict(extra, post_processed_with=git_version())
+            version = 'unknown'
+            if os.path.exists(os.path.join(self.output_dir, 'results.json')):
+                version = read_results(self.output_dir).get('code_version',
+                                                            version)
         return write_results(self.output_dir, self.case, self.parameters(),
                              self._summary(), errors, curves,
                              code_version=version, **extra)

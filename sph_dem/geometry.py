@@ -197,22 +197,28 @@ def solid_body(inside, lo, hi, dx, layers, rho, origin=None):
     return coords, MassProperties(mass, tuple(full_centre), inertia)
 
 
-def round_body(centre, radius, dx, layers, rho):
+def round_body(centre, radius, dx, layers, rho, origin=None):
     """Dummy particles and mass properties of a disk (2D) or sphere (3D)
     that is buoyed by the fluid's pressure.
 
     The fluid sees a body as its lattice fill, the cells of the lattice
     points inside it: a disk of D/dx = 5 held in still water feels a fluid
-    force of 1.068 rho_f g pi R^2, and its fill is 1.070 pi R^2 (1.023
-    against 1.019 at D/dx = 10 on the lattice half a spacing off the centre;
-    examples/body_in_still_water.py with ``--settle`` beyond ``--tf``). With the exact mass rho pi R^2 such a
-    disk of density 1050 is lighter than the water it displaces, and rose.
-    So the mass properties are the fill's (:func:`solid_body`), and the
-    density ratio is the one asked for.
+    force of 1.068 rho_f g pi R^2, and its fill is 1.070 pi R^2 (at
+    D/dx = 10, on a lattice half a spacing off the centre, 1.023 against
+    1.019; examples/body_in_still_water.py with ``--settle`` beyond
+    ``--tf``). With the exact mass rho pi R^2 such a disk of density 1050
+    is lighter than the water it displaces, and rose. So the mass
+    properties are the fill's (:func:`solid_body`), and the density ratio
+    is the one asked for. A sphere's inertia is made isotropic (the mean of
+    the fill's three moments), as a contact sphere's is; a fill on a
+    lattice shifted in only some axes is not (its moments differ by up to
+    20 % at D/dx = 5).
 
-    The lattice goes through the centre or half a spacing off it in each
-    axis, mirror-symmetric about the centre either way (the fill's centre
-    of mass is the centre); of these the one whose fill is nearest the
+    ``origin`` puts the body on a given lattice (e.g. the fluid's, so that
+    fluid and dummy particles start whole spacings apart). Without it the
+    lattice goes through the centre or half a spacing off it in each axis,
+    mirror-symmetric about the centre either way (the fill's centre of
+    mass is the centre), and of these the one whose fill is nearest the
     exact volume is used, so that the body the fluid sees is as near the
     contact sphere of ``radius`` as the lattice allows (a disk's fill is
     7 % larger at D/dx = 5 and 0.7 % smaller at D/dx = 10; a sphere's 8 %
@@ -220,6 +226,8 @@ def round_body(centre, radius, dx, layers, rho):
     :func:`solid_body`.
     """
     from itertools import product
+
+    from .rigid_body import MassProperties
     centre = np.asarray(centre, float)
     dim = centre.size
     exact = np.pi * radius ** 2 if dim == 2 else 4.0 / 3.0 * np.pi * \
@@ -230,15 +238,21 @@ def round_body(centre, radius, dx, layers, rho):
         # round-off would otherwise take some and not their mirror images.
         return sum((xi - ci) ** 2 for xi, ci in zip(x, centre)) < \
             radius ** 2 * (1.0 - 1e-9)
+    origins = [np.asarray(origin, float)] if origin is not None else [
+        centre + (np.array(shift) - 0.5) * dx
+        for shift in product((0.0, 0.5), repeat=dim)]
     best = None
-    for shift in product((0.0, 0.5), repeat=dim):
+    for o in origins:
         coords, mass = solid_body(inside, centre - radius, centre + radius,
-                                  dx, layers, rho, origin=centre + (
-                                      np.array(shift) - 0.5) * dx)
+                                  dx, layers, rho, origin=o)
         miss = abs(mass.mass / rho - exact)
         if best is None or miss < best[0] - 1e-12 * exact:
             best = (miss, coords, mass)
-    return best[1], best[2]
+    coords, mass = best[1:]
+    if dim == 3:
+        mass = MassProperties(mass.mass, mass.centre, np.trace(
+            mass.inertia) / 3.0 * np.eye(3))
+    return coords, mass
 
 
 def disk_mass_properties(centre, radius, rho, dim):

@@ -145,10 +145,26 @@ def test_round_body_has_the_mass_of_the_fill_the_fluid_sees():
     xy, mass = round_body((0.3, 0.4), 0.06, dx, 3, rho)
     assert mass.mass == pytest.approx(rho * 26 * dx ** 2)
     assert np.allclose(mass.centre, (0.3, 0.4, 0.0), atol=1e-12)
-    # A sphere of R = 2.5 dx: 60 points (0.92) rather than 81 (1.24).
+    # A sphere of R = 2.5 dx: 60 points (0.92) rather than 81 (1.24), on a
+    # lattice shifted in one axis; its inertia is made that of a sphere.
     xyz, mass = round_body((0.3, 0.4, 0.5), 0.05, dx, 3, rho)
     assert mass.mass == pytest.approx(rho * 60 * dx ** 3)
     assert np.allclose(mass.centre, (0.3, 0.4, 0.5), atol=1e-12)
+    assert np.allclose(mass.inertia, mass.inertia[0, 0] * np.eye(3))
+    # R = 10 dx: 3 layers of dummy particles, the core left out, mirror-
+    # symmetric; the mass is still the whole fill's.
+    xy, mass = round_body((0.0, 0.0), 0.2, dx, 3, rho)
+    r = np.hypot(*xy)
+    fill = mass.mass / (rho * dx ** 2)
+    assert xy[0].size < fill
+    assert r.min() > 0.2 - 3 * dx - dx and r.max() < 0.2
+    assert abs(xy[0].sum()) < 1e-12 and abs(xy[1].sum()) < 1e-12
+    assert fill == pytest.approx(np.pi * 0.2 ** 2 / dx ** 2, rel=0.01)
+    # On a given lattice (the fluid's) instead of the nearest fill.
+    xy, mass = round_body((0.3, 0.4), 0.05, dx, 3, rho, origin=(0.3, 0.4))
+    assert xy[0].size == 16
+    assert np.allclose(np.unique(np.round(xy[0] / dx, 9)),
+                       [13.5, 14.5, 15.5, 16.5])
 
 
 def _members(name, body_id=None, **arrays):
