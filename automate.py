@@ -12,6 +12,7 @@ in the error-against-run-time figures are those of such runs.
 import glob
 import json
 import os
+import subprocess
 
 os.environ.setdefault('OMP_WAIT_POLICY', 'PASSIVE')
 
@@ -43,8 +44,19 @@ def same_options(res, opts):
                for k, v in opts.items())
 
 
+def made_since(code_version, commit):
+    """Whether the code that made a result (its ``code_version``, a commit
+    with or without ``+changes``) contains ``commit``: False when either
+    is unknown to this checkout's history."""
+    if not code_version or code_version == 'unknown':
+        return False
+    made = code_version.split('+')[0]
+    return subprocess.run(['git', 'merge-base', '--is-ancestor', commit,
+                           made], capture_output=True).returncode == 0
+
+
 def record_or_results(problem, name, case, thin=('stirrer', 'mixing'),
-                      every=10, opts=None):
+                      every=10, opts=None, since=None):
     """A case's results: from its run here, or else from its record.
 
     A completed run's ``results.json`` is kept, with the curves named in
@@ -57,8 +69,10 @@ def record_or_results(problem, name, case, thin=('stirrer', 'mixing'),
     made it (``code_version``). Returns ``(results, source)`` with source
     'run' or 'record', or ``(None, None)`` when the case has neither. A
     run or record made with options other than the case's ``opts`` (the
-    study's design changed since) is neither kept nor used: ``(results,
-    'outdated run')`` or ``(results, 'outdated record')``.
+    study's design changed since), or by code older than the commit
+    ``since`` (a change of the model, :func:`made_since`), is neither kept
+    nor used: ``(results, 'outdated run')`` or ``(results, 'outdated
+    record')``.
     """
     record = os.path.join(RECORD_DIR, problem, name + '.json')
     if os.path.exists(case.input_path('results.json')):
@@ -68,7 +82,9 @@ def record_or_results(problem, name, case, thin=('stirrer', 'mixing'),
             res, source = json.load(f), 'record'
     else:
         return None, None
-    if opts is not None and not same_options(res, opts):
+    if (opts is not None and not same_options(res, opts)) or (
+            since is not None and not made_since(res.get('code_version'),
+                                                 since)):
         return res, 'outdated ' + source
     if source == 'run' and res['status'] == 'completed':
         kept = dict(res, curves={
@@ -685,6 +701,9 @@ class StirredTankStudy(PySPHProblem):
                    'rho_2500': dict(density=2500),
                    'mixed_1050_2500': dict(densities='1050,2500'),
                    'size_ratio_1.2': dict(density=1050, size_ratio=1.2)}
+    # Runs and records made before the disks got the mass of their lattice
+    # fill (geometry.round_body) are not used: density-1050 disks floated.
+    since = 'f8429346084a45748f51dec51b93b0e1998a0e69'
 
     def get_name(self):
         return 'stirred_tank_study'
@@ -723,7 +742,7 @@ class StirredTankStudy(PySPHProblem):
         final, rows, series = {}, [], {}
         for (name, opts), case in zip(self._runs(), self.cases):
             res, source = record_or_results(self.get_name(), name, case,
-                                            opts=opts)
+                                            opts=opts, since=self.since)
             if res is None or source.startswith('outdated'):
                 rows.append([name, 'not run', source or ''] + [''] * 11)
                 continue

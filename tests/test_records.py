@@ -71,6 +71,36 @@ def test_results_with_other_options_are_neither_kept_nor_used(tmp_path,
         (new, 'run')
 
 
+def test_results_of_code_before_a_model_change_are_not_used(tmp_path,
+                                                           monkeypatch):
+    """A run made by a commit that lacks ``since`` (the model changed after
+    it) does not count; one made by ``since`` itself, or with unknown code,
+    is judged by that."""
+    import subprocess
+    sys.path.insert(0, ROOT)
+    import automate
+    monkeypatch.setattr(automate, 'RECORD_DIR', str(tmp_path / 'records'))
+    monkeypatch.chdir(ROOT)
+    head = subprocess.run(['git', 'rev-parse', 'HEAD'], capture_output=True,
+                          text=True).stdout.strip()
+    parent = subprocess.run(['git', 'rev-parse', 'HEAD~1'],
+                            capture_output=True, text=True).stdout.strip()
+
+    class Case:
+        def input_path(self, *args):
+            return str(tmp_path.joinpath(*args))
+
+    def source(version):
+        (tmp_path / 'results.json').write_text(json.dumps(
+            {'status': 'unstable', 'curves': {}, 'code_version': version}))
+        return automate.record_or_results('study', 'x', Case(), since=head)[1]
+
+    assert source(head + '+changes') == 'run'
+    assert source(parent or 'not-a-commit') == 'outdated run'
+    assert source('unknown') == 'outdated run'
+    assert source(None) == 'outdated run'
+
+
 def test_stopped_case_is_not_recorded(tmp_path, monkeypatch):
     sys.path.insert(0, ROOT)
     import automate
