@@ -52,7 +52,8 @@ def made_since(code_version, commit):
         return False
     made = code_version.split('+')[0]
     return subprocess.run(['git', 'merge-base', '--is-ancestor', commit,
-                           made], capture_output=True).returncode == 0
+                           made], cwd=os.path.dirname(os.path.abspath(
+                               __file__)), capture_output=True).returncode == 0
 
 
 def record_or_results(problem, name, case, thin=('stirrer', 'mixing'),

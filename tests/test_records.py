@@ -80,10 +80,10 @@ def test_results_of_code_before_a_model_change_are_not_used(tmp_path,
     sys.path.insert(0, ROOT)
     import automate
     monkeypatch.setattr(automate, 'RECORD_DIR', str(tmp_path / 'records'))
-    monkeypatch.chdir(ROOT)
-    head = subprocess.run(['git', 'rev-parse', 'HEAD'], capture_output=True,
-                          text=True).stdout.strip()
-    parent = subprocess.run(['git', 'rev-parse', 'HEAD~1'],
+    monkeypatch.chdir(tmp_path)     # automate finds its own checkout
+    head = subprocess.run(['git', 'rev-parse', 'HEAD'], cwd=ROOT,
+                          capture_output=True, text=True).stdout.strip()
+    parent = subprocess.run(['git', 'rev-parse', 'HEAD~1'], cwd=ROOT,
                             capture_output=True, text=True).stdout.strip()
 
     class Case:
