@@ -656,9 +656,10 @@ class CubeWaterEntry3D(ExampleRuns):
 
 
 class CoupledExtremeCases(ExampleRuns):
-    """Bodies of density ratio 0.1 to 10 in still water, and a body resting
-    on the bottom: stable, no fluid inside a body, nothing leaving the
-    tank (docs/stability.md)."""
+    """Bodies of density ratio 0.1 to 10 in still water, a body resting on
+    the bottom, and a glass-stiff disk landing on it (its contact in
+    sub-steps): stable, no fluid inside a body, nothing leaving the tank
+    (docs/stability.md)."""
     name = 'coupled_extreme_cases'
     script = 'body_in_still_water.py'
     runs = {'%s_ratio_%g%s' % (shape, r, '_on_bottom' if bottom else ''):
@@ -666,6 +667,8 @@ class CoupledExtremeCases(ExampleRuns):
                  **({'on_bottom': None} if bottom else {}))
             for shape in ('square', 'disk')
             for r, bottom in ((0.1, False), (10.0, False), (2.0, True))}
+    runs['disk_ratio_10_glass'] = dict(ratio=10.0, shape='disk', E=6e10,
+                                       settle=0.0, tf=1.0)
 
 
 class FastWaterEntry(ExampleRuns):

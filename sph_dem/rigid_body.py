@@ -113,7 +113,8 @@ class RigidBodies:
 
     # What changes during a run (:mod:`sph_dem.checkpoint`).
     checkpoint_state = ('x', 'v', 'R', 'L', 'F', 'T', 'F_members',
-                        'T_members', 'F_contact', 'T_contact', '_t_contact',
+                        'T_members', 'F_contact', 'T_contact',
+                        'contact_acceleration', 'added_mass', '_t_contact',
                         '_contact_current')
 
     def __init__(self, members, name='bodies', inertia=None, omega=None,
@@ -162,6 +163,7 @@ class RigidBodies:
         self._t_contact = 0.0
         self._contact_current = False
         self.kinematics = [None] * n
+        self._free = np.ones(n, bool)
         # No force before the first evaluation: the dummy particles' first
         # pressure extrapolation then sees a body at rest, not in free fall.
         self.F = np.zeros((n, 3))
@@ -170,6 +172,10 @@ class RigidBodies:
         self.T_members = np.zeros((n, 3))
         self.F_contact = np.zeros((n, 3))
         self.T_contact = np.zeros((n, 3))
+        # With sub-steps: the mean [a; alpha] the contacts gave over the
+        # last step, and the dummy pressure's 6 x 6 added mass.
+        self.contact_acceleration = np.zeros((n, 6))
+        self.added_mass = np.zeros((n, 6, 6))
         self.array = get_particle_array(
             name=name, x=self.x[:, 0].copy(), y=self.x[:, 1].copy(),
             z=self.x[:, 2].copy(), m=self.M.copy(), h=np.zeros(n))
@@ -201,7 +207,10 @@ class RigidBodies:
         body's acceleration at each of them, :math:`\mathbf{a}_{cm} +
         \boldsymbol{\alpha}\times\mathbf{r} + \boldsymbol{\omega}\times
         (\boldsymbol{\omega}\times\mathbf{r})` from the last force and
-        torque."""
+        torque. With contact sub-steps the contacts' share is their mean
+        over the last step (``contact_acceleration``): the fluid, which
+        moves once a step, sees the body's mean acceleration, not the
+        stiff contact's value at the last sub-step."""
         r = np.einsum('nij,nj->ni', self.R[self.bid], self.r_body)
         omega = self.omega
         w = omega[self.bid]
@@ -214,7 +223,8 @@ class RigidBodies:
             n = np.einsum('nij,nj->ni', self.R[self.bid], self.n_body)
             pa.nx[:], pa.ny[:], pa.nz[:] = n.T
         if 'au' in pa.properties:
-            a = ((self.F + self.F_contact) / self.M[:, None])[self.bid] + \
+            a_cm = self.F / self.M[:, None] + self.contact_acceleration[:, :3]
+            a = a_cm[self.bid] + \
                 np.cross(self.angular_acceleration(omega)[self.bid], r) + \
                 np.cross(w, np.cross(w, r))
             pa.au[:], pa.av[:], pa.aw[:] = a.T
@@ -225,8 +235,8 @@ class RigidBodies:
         :math:`\boldsymbol{\alpha} = \mathbf{I}^{-1}(\mathbf{T} -
         \boldsymbol{\omega}\times\mathbf{L})`, with the inertia in the
         global frame."""
-        torque = self.T + self.T_contact - np.cross(omega, self.L)
-        return self.omega_of(self.R, torque)
+        torque = self.T - np.cross(omega, self.L)
+        return self.omega_of(self.R, torque) + self.contact_acceleration[:, 3:]
 
     def prescribe(self, body, kinematics):
         """Prescribe the motion of body number ``body``: ``kinematics(t)``
@@ -261,9 +271,15 @@ class RigidBodies:
         contact with spheres), its weight, and body-level contact
         (:class:`sph_dem.body_contact.BodyContact`) if any. Immersed bodies
         then solve for their acceleration with the dummy pressure implicit
-        (:meth:`solve_implicit_dummy_pressure`). With ``substeps`` > 1 the
-        contact part is kept apart in ``F_contact``, ``T_contact``: it is
-        integrated in the sub-steps of :meth:`drift`."""
+        (:meth:`solve_implicit_dummy_pressure`).
+
+        With ``substeps`` > 1 the contacts are left out of ``F``, ``T``:
+        they are integrated in the sub-steps of :meth:`drift`, with the
+        same added mass (:meth:`_contact_kick`), and their forces at the
+        current positions are kept in ``F_contact``, ``T_contact``. A
+        prescribed body's ``F``, ``T`` are those of its motion, and its
+        ``F_members``, ``T_members`` the fluid's force and torque at that
+        motion."""
         pa = self.members
         f = np.c_[pa.fx, pa.fy, pa.fz]
         r = np.c_[pa.x, pa.y, pa.z] - self.x[self.bid]
@@ -272,28 +288,28 @@ class RigidBodies:
         F_other = self.M[:, None] * self.gravity
         T_other = np.zeros((self.n, 3))
         if self.contact is not None:
-            if self._contact_current:
-                # The last sub-step evaluated them at these positions.
-                fc, tc = self.F_contact, self.T_contact
-            else:
-                fc, tc = self.contact.forces(self, t - self._t_contact)
+            if not self._contact_current:
+                self.F_contact, self.T_contact = self.contact.forces(
+                    self, t - self._t_contact)
                 self._t_contact = t
-            F_other = F_other + fc
-            T_other = T_other + tc
+            if self.substeps == 1:
+                F_other = F_other + self.F_contact
+                T_other = T_other + self.T_contact
+        prescribed = self._prescribed(t)
         if 'xbar_x' in pa.properties:
-            self.solve_implicit_dummy_pressure(r, F_other, T_other)
+            F0, T0 = self.solve_implicit_dummy_pressure(r, F_other, T_other)
         else:
             self.F = self.F_members + F_other
             self.T = self.T_members + T_other
-        if self.substeps > 1:
-            self.F -= fc
-            self.T -= tc
-            self.F_contact, self.T_contact = fc, tc
-        for b, (v, w, a, alpha) in self._prescribed(t).items():
+        for b, (v, w, a, alpha) in prescribed.items():
             # The force and torque that produce the prescribed motion.
             I_world = self.R[b] @ self.I_body[b] @ self.R[b].T
             self.F[b] = self.M[b] * a
             self.T[b] = I_world @ alpha + np.cross(w, self.L[b])
+            if 'xbar_x' in pa.properties:
+                reaction = self.added_mass[b] @ np.r_[a, alpha]
+                self.F_members[b] = F0[b] - reaction[:3]
+                self.T_members[b] = T0[b] - reaction[3:]
 
     def solve_implicit_dummy_pressure(self, r, F_other, T_other):
         r"""Body accelerations with the dummy pressure taken at the new
@@ -309,11 +325,16 @@ class RigidBodies:
 
         so :math:`(\mathcal{M} + \mathbf{B})[\mathbf{a};
         \boldsymbol{\alpha}] = \mathbf{b}` with the 6 x 6 mass matrix
-        :math:`\mathcal{M}` (mass, global inertia) and :math:`\mathbf{B} =
-        \sum_d [\mathbf{G}_d; \mathbf{r}_d\times\mathbf{G}_d]
-        [\bar{\mathbf{x}}_d; \mathbf{r}_d\times\bar{\mathbf{x}}_d]^T`.
-        ``F`` and ``T`` are then the force and torque that give this motion,
-        and ``F_members``, ``T_members`` the fluid's share of them."""
+        :math:`\mathcal{M}` (mass, global inertia) and the added mass
+        :math:`\mathbf{B} = \sum_d [\mathbf{G}_d; \mathbf{r}_d\times
+        \mathbf{G}_d] [\bar{\mathbf{x}}_d; \mathbf{r}_d\times\bar{\mathbf
+        {x}}_d]^T` (kept in ``added_mass``). ``F`` and ``T`` are then the
+        force and torque that give this motion, and ``F_members``,
+        ``T_members`` the fluid's force and torque at the body's whole
+        acceleration (with contact sub-steps, this one plus the contacts'
+        mean, ``contact_acceleration``). Returns the fluid's force
+        and torque at zero acceleration (centripetal only), :math:`\mathbf
+        {F}_0, \mathbf{T}_0`."""
         pa = self.members
         xbar = np.c_[pa.xbar_x, pa.xbar_y, pa.xbar_z]
         G = np.c_[pa.gp_x, pa.gp_y, pa.gp_z]
@@ -328,23 +349,37 @@ class RigidBodies:
         q6 = np.c_[xbar, np.cross(r, xbar)]
         B = np.zeros((self.n, 6, 6))
         np.add.at(B, self.bid, g6[:, :, None] * q6[:, None, :])
-        A = B.copy()
-        A[:, :3, :3] += self.M[:, None, None] * np.eye(3)
+        self.added_mass = B
         I_world = np.einsum('nij,njk,nlk->nil', self.R, self.I_body, self.R)
-        A[:, 3:, 3:] += I_world
         rhs = np.c_[F0 + F_other, T0 + T_other - np.cross(w, self.L)]
-        acc = np.linalg.solve(A, rhs[..., None])[..., 0]
+        acc = np.linalg.solve(self._mass_matrix(I_world),
+                              rhs[..., None])[..., 0]
         a, alpha = acc[:, :3], acc[:, 3:]
         self.F = self.M[:, None] * a
         self.T = np.einsum('nij,nj->ni', I_world, alpha) + np.cross(w,
                                                                      self.L)
-        self.F_members = self.F - F_other
-        self.T_members = self.T - T_other
+        # With contact sub-steps the body moved with the contacts' mean
+        # acceleration too, and the fluid pushed back on that.
+        reaction = np.einsum('nij,nj->ni', B, self.contact_acceleration)
+        self.F_members = self.F - F_other - reaction[:, :3]
+        self.T_members = self.T - T_other - reaction[:, 3:]
+        return F0, T0
+
+    def _mass_matrix(self, I_world):
+        """6 x 6 mass matrix of each body, with the added mass."""
+        A = self.added_mass.copy()
+        A[:, :3, :3] += self.M[:, None, None] * np.eye(3)
+        A[:, 3:, 3:] += I_world
+        return A
 
     def kick(self, dt, t=0.0):
+        """Half kick to time ``t``; notes which bodies are free then (a
+        prescription may end), for the contact sub-steps of the drift."""
         self.v += dt * self.F / self.M[:, None]
         self.L += dt * self.T
-        for b, (v, w, _, _) in self._prescribed(t).items():
+        prescribed = self._prescribed(t)
+        self._free = np.array([b not in prescribed for b in range(self.n)])
+        for b, (v, w, _, _) in prescribed.items():
             self.v[b] = v
             self.L[b] = self.R[b] @ self.I_body[b] @ self.R[b].T @ w
         self.place_members()
@@ -355,15 +390,17 @@ class RigidBodies:
         > 1, in that many velocity-Verlet sub-steps of the body contacts
         (multiple time stepping, r-RESPA of Tuckerman et al. 1992: the
         slow fluid force and weight kick in :meth:`kick` over the whole
-        step, the stiff contacts inside it)."""
+        step, the stiff contacts inside it). The mean acceleration the
+        contacts gave over the step is kept for the dummy pressure."""
         if self.substeps == 1:
             self._rotate_and_translate(dt, iterations)
             self.place_members()
             self.mirror()
             return
         h = dt / self.substeps
-        free = np.array([k is None for k in self.kinematics])
+        free = self._free
         through_members = self.contact.radius is None
+        v0, L0 = self.v.copy(), self.L.copy()
         for _ in range(self.substeps):
             self._contact_kick(0.5 * h, free)
             self._rotate_and_translate(h, iterations)
@@ -371,13 +408,26 @@ class RigidBodies:
                 self.place_members()
             self.F_contact, self.T_contact = self.contact.forces(self, h)
             self._contact_kick(0.5 * h, free)
+        self.contact_acceleration = np.c_[
+            (self.v - v0) / dt, self.omega_of(self.R, (self.L - L0) / dt)]
         self._contact_current = True
         self.place_members()
         self.mirror()
 
     def _contact_kick(self, h, free):
-        self.v[free] += h * self.F_contact[free] / self.M[free, None]
-        self.L[free] += h * self.T_contact[free]
+        r"""Kick of the free bodies by the contact forces alone, through
+        the mass matrix with the dummy pressure's added mass
+        (:meth:`solve_implicit_dummy_pressure`): a contact that pushes an
+        immersed body pushes the fluid the dummy pressure couples to it,
+        as in the single-rate solve. ``L`` changes by
+        :math:`\mathbf{I}\boldsymbol{\alpha}\,h`."""
+        I_world = np.einsum('nij,njk,nlk->nil', self.R, self.I_body, self.R)
+        rhs = np.c_[self.F_contact, self.T_contact]
+        acc = np.linalg.solve(self._mass_matrix(I_world),
+                              rhs[..., None])[..., 0]
+        self.v[free] += h * acc[free, :3]
+        self.L[free] += h * np.einsum('nij,nj->ni', I_world,
+                                      acc[:, 3:])[free]
 
     def _rotate_and_translate(self, dt, iterations):
         self.x += dt * self.v

@@ -20,7 +20,7 @@ from sph_dem.fluid import (LaminarViscosityGhost, MonaghanArtificialViscosity,
 from sph_dem.geometry import round_body, solid_body
 from sph_dem.integrator import KickDriftKickIntegrator, RigidBodyKDKIntegrator
 from sph_dem.walls import BoundaryRepulsion
-from sph_dem.rigid_body import RigidBodies
+from sph_dem.rigid_body import MassProperties, RigidBodies
 from sph_dem.scheme import (FLUID_PROPS, IMMERSED_PROPS, MEMBER_PROPS,
                             SPHDEMScheme)
 
@@ -347,9 +347,10 @@ def test_forced_wedge_slamming_force_lies_between_the_theories(run_example):
     assert e['force_over_wagner'] < 1.0
 
 
-def _collide(substeps, dt, e=0.7):
+def _collide(substeps, dt, e=0.7, released=False):
     """Two 20 g disk bodies meeting head-on at 1 m/s under gravity across
-    their line of centres; 3 ms."""
+    their line of centres; 3 ms. ``released``: each body has a prescribed
+    motion that has ended (a body held still for no time)."""
     from sph_dem.body_contact import BodyContact
     from sph_dem.materials import Material
     bodies = _disk_bodies([(0.0, 0.2), (0.0205, 0.2)], [(0.5, 0), (-0.5, 0)],
@@ -358,6 +359,9 @@ def _collide(substeps, dt, e=0.7):
     bodies.contact = BodyContact(Material(1e8, 0.3, 2500.0),
                                  radius=[0.01, 0.01], restitution=e)
     bodies.substeps = substeps
+    if released:
+        for b in range(2):
+            bodies.prescribe(b, lambda t: None)
     bodies.sum_forces()
     for _ in range(int(round(3e-3 / dt))):
         bodies.kick(0.5 * dt)
@@ -382,6 +386,18 @@ def test_contact_substeps_give_the_single_rate_result():
     # the disks fly apart faster than they came.
     coarse = _collide(1, 5e-4)
     assert coarse.v[1, 0] - coarse.v[0, 0] > 2.0
+
+
+def test_a_body_whose_prescribed_motion_has_ended_feels_its_contacts():
+    """Once its prescription ends, a body is free in the contact sub-steps
+    too. They had kept such a body out, so a disk held for no time at the
+    bottom of a tank sank through the floor's contact
+    (docs/stability.md)."""
+    free = _collide(50, 5e-4)
+    released = _collide(50, 5e-4, released=True)
+    assert released.v[1, 0] - released.v[0, 0] > 0.3
+    np.testing.assert_array_equal(released.v, free.v)
+    np.testing.assert_array_equal(released.x, free.x)
 
 
 def test_body_friction_turns_sliding_into_rolling():
@@ -485,3 +501,57 @@ def test_disk_at_a_corner_of_an_obstacle_is_pushed_from_the_corner():
     np.testing.assert_allclose(F[0], fn * np.array([1, -1, 0]) / np.sqrt(2),
                                rtol=1e-9)
     np.testing.assert_allclose(obstacle.force[0], -F[0], rtol=1e-12)
+
+
+def _collide_immersed(substeps, dt, added_mass=0.01):
+    """Two 10 g disk bodies meeting head-on at 1 m/s under gravity along
+    their line of centres, each pushing a fluid that is pure added mass:
+    the dummy particle at each centre feels F = -G (xbar . a) with
+    G xbar^T = ``added_mass`` along x (the implicit solve's B); 3 ms."""
+    from sph_dem.body_contact import BodyContact
+    from sph_dem.materials import Material
+    members = _members('disks', body_id=[0, 1], x=[0.0, 0.0205],
+                       y=[0.2, 0.2], u=[0.5, -0.5], v=[0.0, 0.0],
+                       m=np.full(2, 0.01))
+    for prop in ('xbar_x', 'xbar_y', 'xbar_z', 'gp_x', 'gp_y', 'gp_z',
+                 'au', 'av', 'aw'):
+        members.add_property(prop)
+    members.xbar_x[:] = 1.0
+    members.gp_x[:] = added_mass
+    bodies = RigidBodies(members, mass_properties=[
+        MassProperties(0.01, (x, 0.2, 0.0), np.eye(3)) for x in (0, 0.0205)])
+    bodies.gravity = np.array([-9.81, 0.0, 0.0])
+    bodies.contact = BodyContact(Material(1e8, 0.3, 2500.0),
+                                 radius=[0.01, 0.01], restitution=0.7)
+    bodies.substeps = substeps
+
+    def fluid_force():
+        members.fx[:] = -members.gp_x * members.xbar_x * members.au
+
+    fluid_force()
+    bodies.sum_forces()
+    for _ in range(int(round(3e-3 / dt))):
+        bodies.kick(0.5 * dt)
+        bodies.drift(dt)
+        fluid_force()
+        bodies.sum_forces()
+        bodies.kick(0.5 * dt)
+    return bodies
+
+
+def test_contact_substeps_move_the_added_mass_of_an_immersed_body():
+    """The same collision with bodies that carry as much added mass as
+    their own: 50 contact sub-steps of each 0.5 ms step give the motion of
+    500 single-rate steps of 6 us (contact and fluid in one implicit solve),
+    and the fluid's force at the end is the added mass times the body's
+    acceleration. Kicking the sub-stepped contact with the body's mass
+    alone missed the fine run's velocities by 0.06 m/s (they agree to 2e-4)."""
+    fine = _collide_immersed(1, 6e-6)
+    sub = _collide_immersed(50, 5e-4)
+    assert fine.v[1, 0] - fine.v[0, 0] > 0.3       # they have rebounded
+    assert sub.x[1, 0] - sub.x[0, 0] > 0.02         # and are apart
+    np.testing.assert_allclose(sub.v, fine.v, atol=1e-3)
+    np.testing.assert_allclose(sub.x, fine.x, atol=2e-6)
+    # After the contact the bodies fall with g M / (M + B) = g / 2.
+    np.testing.assert_allclose(sub.F_members[:, 0], -0.01 * (-9.81 / 2),
+                               rtol=1e-6)
