@@ -707,6 +707,8 @@ class StirredTankStudy(PySPHProblem):
                    'size_ratio_1.2': dict(density=1050, size_ratio=1.2)}
     # Runs and records made before the disks got the mass of their lattice
     # fill (geometry.round_body) are not used: density-1050 disks floated.
+    # The contact sub-step change of a59ceb6 moves results by less: they are
+    # kept (docs/stirred_tank.md, contact sub-steps).
     since = 'f8429346084a45748f51dec51b93b0e1998a0e69'
 
     def get_name(self):
