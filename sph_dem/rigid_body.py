@@ -296,7 +296,8 @@ class RigidBodies:
                 F_other = F_other + self.F_contact
                 T_other = T_other + self.T_contact
         prescribed = self._prescribed(t)
-        if 'xbar_x' in pa.properties:
+        immersed = 'xbar_x' in pa.properties
+        if immersed:
             F0, T0 = self.solve_implicit_dummy_pressure(r, F_other, T_other)
         else:
             self.F = self.F_members + F_other
@@ -306,7 +307,7 @@ class RigidBodies:
             I_world = self.R[b] @ self.I_body[b] @ self.R[b].T
             self.F[b] = self.M[b] * a
             self.T[b] = I_world @ alpha + np.cross(w, self.L[b])
-            if 'xbar_x' in pa.properties:
+            if immersed:
                 reaction = self.added_mass[b] @ np.r_[a, alpha]
                 self.F_members[b] = F0[b] - reaction[:3]
                 self.T_members[b] = T0[b] - reaction[3:]
@@ -350,7 +351,7 @@ class RigidBodies:
         B = np.zeros((self.n, 6, 6))
         np.add.at(B, self.bid, g6[:, :, None] * q6[:, None, :])
         self.added_mass = B
-        I_world = np.einsum('nij,njk,nlk->nil', self.R, self.I_body, self.R)
+        I_world = self._world_inertia()
         rhs = np.c_[F0 + F_other, T0 + T_other - np.cross(w, self.L)]
         acc = np.linalg.solve(self._mass_matrix(I_world),
                               rhs[..., None])[..., 0]
@@ -364,6 +365,9 @@ class RigidBodies:
         self.F_members = self.F - F_other - reaction[:, :3]
         self.T_members = self.T - T_other - reaction[:, 3:]
         return F0, T0
+
+    def _world_inertia(self):
+        return np.einsum('nij,njk,nlk->nil', self.R, self.I_body, self.R)
 
     def _mass_matrix(self, I_world):
         """6 x 6 mass matrix of each body, with the added mass."""
@@ -401,33 +405,39 @@ class RigidBodies:
         free = self._free
         through_members = self.contact.radius is None
         v0, L0 = self.v.copy(), self.L.copy()
+        rates = self._contact_rates()
         for _ in range(self.substeps):
-            self._contact_kick(0.5 * h, free)
+            self._contact_kick(0.5 * h, rates, free)
             self._rotate_and_translate(h, iterations)
             if through_members:     # disks and spheres touch by centre
                 self.place_members()
             self.F_contact, self.T_contact = self.contact.forces(self, h)
-            self._contact_kick(0.5 * h, free)
+            rates = self._contact_rates()
+            self._contact_kick(0.5 * h, rates, free)
         self.contact_acceleration = np.c_[
             (self.v - v0) / dt, self.omega_of(self.R, (self.L - L0) / dt)]
         self._contact_current = True
         self.place_members()
         self.mirror()
 
-    def _contact_kick(self, h, free):
-        r"""Kick of the free bodies by the contact forces alone, through
-        the mass matrix with the dummy pressure's added mass
+    def _contact_rates(self):
+        r"""Rates of change of ``v`` and ``L`` from the contact forces
+        alone, through the mass matrix with the dummy pressure's added mass
         (:meth:`solve_implicit_dummy_pressure`): a contact that pushes an
         immersed body pushes the fluid the dummy pressure couples to it,
-        as in the single-rate solve. ``L`` changes by
-        :math:`\mathbf{I}\boldsymbol{\alpha}\,h`."""
-        I_world = np.einsum('nij,njk,nlk->nil', self.R, self.I_body, self.R)
+        as in the single-rate solve. ``L`` changes at
+        :math:`\mathbf{I}\boldsymbol{\alpha}`."""
+        I_world = self._world_inertia()
         rhs = np.c_[self.F_contact, self.T_contact]
         acc = np.linalg.solve(self._mass_matrix(I_world),
                               rhs[..., None])[..., 0]
-        self.v[free] += h * acc[free, :3]
-        self.L[free] += h * np.einsum('nij,nj->ni', I_world,
-                                      acc[:, 3:])[free]
+        return acc[:, :3], np.einsum('nij,nj->ni', I_world, acc[:, 3:])
+
+    def _contact_kick(self, h, rates, free):
+        """Kick of the free bodies by the contacts' ``rates``."""
+        dv, dL = rates
+        self.v[free] += h * dv[free]
+        self.L[free] += h * dL[free]
 
     def _rotate_and_translate(self, dt, iterations):
         self.x += dt * self.v

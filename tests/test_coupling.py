@@ -362,10 +362,18 @@ def _collide(substeps, dt, e=0.7, released=False):
     if released:
         for b in range(2):
             bodies.prescribe(b, lambda t: None)
+    return _step_for(bodies, dt, 3e-3)
+
+
+def _step_for(bodies, dt, duration, fluid_force=lambda: None):
+    """Kick-drift-kick of the bodies alone for ``duration``;
+    ``fluid_force`` sets the members' forces before each sum."""
+    fluid_force()
     bodies.sum_forces()
-    for _ in range(int(round(3e-3 / dt))):
+    for _ in range(int(round(duration / dt))):
         bodies.kick(0.5 * dt)
         bodies.drift(dt)
+        fluid_force()
         bodies.sum_forces()
         bodies.kick(0.5 * dt)
     return bodies
@@ -528,15 +536,7 @@ def _collide_immersed(substeps, dt, added_mass=0.01):
     def fluid_force():
         members.fx[:] = -members.gp_x * members.xbar_x * members.au
 
-    fluid_force()
-    bodies.sum_forces()
-    for _ in range(int(round(3e-3 / dt))):
-        bodies.kick(0.5 * dt)
-        bodies.drift(dt)
-        fluid_force()
-        bodies.sum_forces()
-        bodies.kick(0.5 * dt)
-    return bodies
+    return _step_for(bodies, dt, 3e-3, fluid_force)
 
 
 def test_contact_substeps_move_the_added_mass_of_an_immersed_body():
