@@ -30,7 +30,7 @@ import numpy as np
 from sph_dem.analysis import BodyHistory, fluid_inside_body
 from sph_dem.app import SPHDEMApplication
 from sph_dem.geometry import (particle_array, round_body, shrunk, solid_body,
-                              still_water_tank)
+                              still_water_tank, add_surface_layer)
 from sph_dem.body_contact import BodyContact
 from sph_dem.materials import Material
 from sph_dem.scheme import PlaneWall, SPHDEMScheme
@@ -131,6 +131,7 @@ class BodyInStillWater(SPHDEMApplication):
         body_xy, mass = self.body(layers)
         body = particle_array('body', body_xy, dx, RHO0, o.hdx,
                               body_id=np.zeros(body_xy[0].size, int))
+        add_surface_layer(body, self.inside, body_xy, dx)
         self.scheme.setup_properties([fluid, wall, body])
         contact = BodyContact(
             Material(o.E, 0.3, o.ratio * RHO0),

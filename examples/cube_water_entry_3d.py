@@ -35,7 +35,7 @@ from sph_dem.analytic import quasi_steady_sinking
 from sph_dem.app import SPHDEMApplication
 from sph_dem.body_contact import BodyContact
 from sph_dem.geometry import (particle_array, shrunk, solid_body,
-                              still_water_tank)
+                              still_water_tank, add_surface_layer)
 from sph_dem.materials import Material
 from sph_dem.scheme import PlaneWall, SPHDEMScheme
 from sph_dem.validation import Watchdog, require_positive
@@ -108,6 +108,7 @@ class CubeWaterEntry3D(SPHDEMApplication):
                                layers, RHO_B, origin=(0.0, 0.0, 0.0))
         cube = particle_array('cube', xyz, dx, RHO0, o.hdx,
                               body_id=np.zeros(xyz[0].size, int))
+        add_surface_layer(cube, self.inside, xyz, dx)
         self.scheme.setup_properties([fluid, wall, cube])
         planes = [PlaneWall((0, 0, 0), (0, 1, 0)),
                   PlaneWall((0, 0, 0), (1, 0, 0)),

@@ -122,9 +122,13 @@ class StirredTankMixing(StirredTankApplication):
                               gravity=(0.0, -G, 0.0))
 
     def create_scheme(self):
+        # The study's cases ran with the safeguard by proximity at the
+        # bodies too; the surface safeguard is not yet tested on them
+        # (docs/stirred_tank.md).
         return SPHDEMScheme(dim=2, fluids=['fluid'], walls=['wall'],
                             rigid_bodies=['disks', 'stirrer'], rho0=RHO0,
-                            c0=1.0, h0=1.0, nu=NU, alpha=0.1)
+                            c0=1.0, h0=1.0, nu=NU, alpha=0.1,
+                            body_guard='proximity')
 
     def configure_scheme(self):
         o = self.options

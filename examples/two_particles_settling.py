@@ -31,7 +31,7 @@ from sph_dem.analysis import BodyHistory, read_csv, refdata_dir, rms
 from sph_dem.app import SPHDEMApplication
 from sph_dem.body_contact import BodyContact
 from sph_dem.geometry import (disk_mass_properties, particle_array,
-                              solid_body, still_water_tank)
+                              solid_body, still_water_tank, add_surface_layer)
 from sph_dem.materials import Material
 from sph_dem.scheme import PlaneWall, SPHDEMScheme
 from sph_dem.validation import Watchdog, require_positive
@@ -111,6 +111,7 @@ class TwoParticlesSettling(SPHDEMApplication):
             masses.append(disk_mass_properties(c, 0.5 * D, o.density, 2))
         disks = particle_array('disks', [np.concatenate(c) for c in coords],
                                dx, RHO_F, o.hdx, body_id=np.concatenate(ids))
+        add_surface_layer(disks, inside, [disks.x, disks.y], dx)
         self.scheme.setup_properties([fluid, wall, disks])
         contact = BodyContact(
             Material(1e7, 0.3, o.density), radius=[0.5 * D] * 2,

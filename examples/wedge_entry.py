@@ -34,7 +34,8 @@ import numpy as np
 from sph_dem.analysis import (BodyHistory, load_output, output_files,
                               read_csv, refdata_dir, rms)
 from sph_dem.app import SPHDEMApplication
-from sph_dem.geometry import particle_array, solid_body, still_water_tank
+from sph_dem.geometry import (particle_array, solid_body, still_water_tank,
+                              add_surface_layer)
 from sph_dem.rigid_body import MassProperties
 from sph_dem.scheme import SPHDEMScheme
 from sph_dem.validation import Watchdog, require_choice, require_positive
@@ -126,6 +127,7 @@ class WedgeEntry(SPHDEMApplication):
         mass = MassProperties(MASS, solid.centre, scale * solid.inertia)
         wedge = particle_array('wedge', xy, dx, RHO0, o.hdx,
                                body_id=np.zeros(xy[0].size, int))
+        add_surface_layer(wedge, inside, xy, dx)
         self.scheme.setup_properties([fluid, wall, wedge])
         wedge.v[:] = -V0
         self.bodies = self.scheme.make_rigid_bodies(wedge,

@@ -330,6 +330,67 @@ def surface_normals(inside, coords, dx):
     return normal
 
 
+def _directions(dim):
+    """Unit vectors over the circle (2D: every 5 degrees) or the sphere
+    (3D: the 26 lattice directions and 400 spread evenly), the axes and
+    diagonals among them."""
+    if dim == 2:
+        a = np.radians(np.arange(0.0, 360.0, 5.0))
+        return np.c_[np.cos(a), np.sin(a)]
+    k = np.arange(400) + 0.5
+    polar = np.arccos(1.0 - 2.0 * k / 400)
+    azimuth = np.pi * (1.0 + 5.0 ** 0.5) * k
+    spread = np.c_[np.sin(polar) * np.cos(azimuth),
+                   np.sin(polar) * np.sin(azimuth), np.cos(polar)]
+    lattice = _neighbour_offsets(3).astype(float)
+    lattice /= np.linalg.norm(lattice, axis=1)[:, None]
+    return np.r_[lattice, spread]
+
+
+def add_surface_layer(members, inside, coords, dx):
+    """Give a body's member array what the surface safeguard needs
+    (:class:`sph_dem.walls.SurfaceRepulsion`): for each member of the outer
+    layer (a lattice neighbour, along an axis or a diagonal, is not
+    ``inside``), the direction to the nearest point of the body's surface
+    (``nx, ny, nz``, its outward normal there) and the distance to it
+    (``depth``); zero deeper in. The members are at ``coords`` on a
+    lattice of spacing ``dx``.
+
+    The surface is the body's own, ``inside``, not its lattice fill: the
+    fill's staircase would put a fluid particle sitting beside a step, on
+    its lattice point outside the body, below the plane of the step. The
+    nearest point is found by bisection to where ``inside`` turns false,
+    along directions every 5 degrees in 2D and 426 over the sphere in 3D,
+    the axes and diagonals among them, so that a flat face parallel to an
+    axis gets its exact normal and depth.
+    """
+    dim = len(coords)
+    pts = np.c_[tuple(coords)]
+    outer = np.linalg.norm(surface_normals(inside, coords, dx), axis=1) > 0.5
+    ends = pts[outer]
+    best = np.full(len(ends), np.inf)
+    normal = np.zeros((len(ends), dim))
+    for e in _directions(dim):
+        lo, hi = np.zeros(len(ends)), np.full(len(ends), 2.0 * dx)
+        reaches = ~inside(*(ends + hi[:, None] * e).T)
+        for _ in range(30):
+            mid = 0.5 * (lo + hi)
+            still = inside(*(ends + mid[:, None] * e).T)
+            lo, hi = np.where(still, mid, lo), np.where(still, hi, mid)
+        nearer = reaches & (hi < best)
+        best[nearer] = hi[nearer]
+        normal[nearer] = e
+    found = np.isfinite(best)
+    n = np.zeros((len(pts), 3))
+    depth = np.zeros(len(pts))
+    index = np.flatnonzero(outer)[found]
+    n[index, :dim] = normal[found]
+    depth[index] = best[found]
+    for k, axis in enumerate('xyz'):
+        members.add_property('n' + axis, data=n[:, k].copy())
+    members.add_property('depth', data=depth)
+
+
 def shrunk(inside, margin, dim):
     """``inside`` of a solid shrunk by about ``margin``: a point counts if
     it and its neighbours ``margin`` away along the axes and diagonals are

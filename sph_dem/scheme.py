@@ -24,7 +24,7 @@ from pysph.base import kernels
 from pysph.sph.equation import Group, MultiStageEquations
 from pysph.sph.scheme import Scheme
 
-from .coupling import FluidForceOnBody
+from .coupling import FluidForceOnBody, SurfaceRepulsionReaction
 from .contact import (DEMBodyForce, HertzMindlinPlaneContact,
                       HertzMindlinSphereContact, HertzPlaneContact,
                       HertzSphereContact, HertzSurfaceContact,
@@ -42,7 +42,7 @@ from .timestep import describe_time_step, fluid_time_step_limits
 from .validation import (require_choice, require_non_negative,
                          require_positive)
 from .rigid_body import RigidBodies
-from .walls import AdamiWallState, BoundaryRepulsion
+from .walls import AdamiWallState, BoundaryRepulsion, SurfaceRepulsion
 
 KERNELS = ('QuinticSpline', 'WendlandQuintic', 'CubicSpline')
 
@@ -70,6 +70,14 @@ IMMERSED_PROPS = ('p', 'rho', 'au', 'av', 'aw', 'ug', 'vg', 'wg', 'wij',
 MEMBER_OUTPUT = ('x', 'y', 'z', 'u', 'v', 'w', 'm', 'h', 'body_id', 'gid',
                  'pid', 'tag')
 IMMERSED_OUTPUT = ('p', 'rho', 'fx', 'fy', 'fz')
+# With the surface safeguard (``body_guard='surface'``): the immersed
+# members' surface normal and depth below it (geometry.add_surface_layer),
+# a key unique over the scene's bodies, and, on the fluid, the estimate of
+# its nearest outer member (walls.SurfaceRepulsion).
+GUARDED_PROPS = ('nx', 'ny', 'nz', 'depth', 'key')
+GUARD_FLUID_PROPS = ('guard_r', 'guard_s', 'guard_nx', 'guard_ny',
+                     'guard_nz', 'guard_key')
+BODY_GUARDS = ('surface', 'proximity')
 SPHERE_OUTPUT = ('x', 'y', 'z', 'u', 'v', 'w', 'wx', 'wy', 'wz', 'fx', 'fy',
                  'fz', 'm', 'rad', 'h', 'gid', 'pid', 'tag')
 
@@ -165,6 +173,14 @@ class SPHDEMScheme(Scheme):
         particles over h (:class:`sph_dem.walls.BoundaryRepulsion`); 0
         drops it. The default, 0.75 spacings at h = 1.2 dx, reaches a fluid
         particle at the wall face between two wall particles.
+    body_guard : str
+        How the safeguard acts on immersed bodies: ``'surface'`` pushes only
+        fluid inside a body's surface (:class:`sph_dem.walls.
+        SurfaceRepulsion`; the members need their surface normals,
+        :func:`sph_dem.geometry.add_surface_layer`), ``'proximity'``
+        pushes fluid within the range of any member, as at walls
+        (:class:`sph_dem.walls.BoundaryRepulsion`). Walls always use the
+        latter.
     gravity : sequence of 3 floats
         Body force per unit mass [m/s^2]; all zero drops the term.
     u_max : float
@@ -183,7 +199,7 @@ class SPHDEMScheme(Scheme):
                  rho0=None,
                  c0=None, h0=None, nu=0.0, alpha=0.0, delta=0.1,
                  gravity=(0.0, 0.0, 0.0), u_max=None, kernel='QuinticSpline',
-                 contact=None, repulsion=0.625):
+                 contact=None, repulsion=0.625, body_guard='surface'):
         self.fluids = list(fluids)
         self.walls = list(walls)
         self.spheres = list(spheres)
@@ -198,6 +214,7 @@ class SPHDEMScheme(Scheme):
         self.kernel = kernel
         self.contact = contact
         self.repulsion = repulsion
+        self.body_guard = body_guard
         self.rigid_bodies = list(rigid_bodies)
         self.bodies = []
         self.solver = None
@@ -227,6 +244,7 @@ class SPHDEMScheme(Scheme):
                              'the no-penetration safeguard off, 0.625 is '
                              'the default.')
         require_choice('kernel', self.kernel, KERNELS)
+        require_choice('body_guard', self.body_guard, BODY_GUARDS)
         if len(self.gravity) != 3:
             raise ValueError('gravity must have 3 components, got %r'
                              % (self.gravity,))
@@ -256,13 +274,20 @@ class SPHDEMScheme(Scheme):
                 default=None,
                 help='Range of the no-penetration safeguard over h (0 '
                 'switches it off).')
+            group.add_argument(
+                '--body-guard', action='store', type=str, dest='body_guard',
+                default=None, choices=BODY_GUARDS,
+                help='How the safeguard acts on immersed bodies: on fluid '
+                'inside the surface only (surface) or on fluid within its '
+                'range of any body particle (proximity).')
         group.add_argument(
             '--kernel', action='store', type=str, dest='kernel', default=None,
             help='SPH kernel, one of %s.' % ', '.join(KERNELS))
 
     def consume_user_options(self, options):
         given = {k: getattr(options, k, None)
-                 for k in ('alpha', 'delta', 'kernel', 'repulsion')}
+                 for k in ('alpha', 'delta', 'kernel', 'repulsion',
+                           'body_guard')}
         self.configure(**{k: v for k, v in given.items() if v is not None})
 
     # ------------------------------------------------------------------
@@ -390,6 +415,11 @@ class SPHDEMScheme(Scheme):
                     eqs.append(FluidForceOnBody(
                         dest=b, sources=self.fluids, nu=self.nu,
                         alpha=self.alpha, c0=self.c0,
+                        r0=0.0 if self.surface_guard
+                        else self.repulsion * self.h0))
+                if self.surface_guard:
+                    eqs.append(SurfaceRepulsionReaction(
+                        dest=b, sources=self.fluids, c0=self.c0,
                         r0=self.repulsion * self.h0))
                 if self.spheres:
                     eqs.append(HertzSurfaceReaction(
@@ -399,8 +429,16 @@ class SPHDEMScheme(Scheme):
             groups.append(Group(equations=eqs))
         return groups
 
+    @property
+    def surface_guard(self):
+        """Whether the safeguard acts on fluid inside the bodies' surfaces
+        (:class:`sph_dem.walls.SurfaceRepulsion`)."""
+        return bool(self.fluids and self.rigid_bodies and
+                    self.repulsion > 0.0 and self.body_guard == 'surface')
+
     def _momentum_equations(self):
         boundaries = self.walls + self.rigid_bodies
+        guarded = self.walls if self.surface_guard else boundaries
         everything = self.fluids + boundaries
         eqs = []
         for f in self.fluids:
@@ -414,9 +452,13 @@ class SPHDEMScheme(Scheme):
                 if boundaries:
                     eqs.append(LaminarViscosityGhost(
                         dest=f, sources=boundaries, nu=self.nu))
-            if boundaries and self.repulsion > 0.0:
+            if guarded and self.repulsion > 0.0:
                 eqs.append(BoundaryRepulsion(
-                    dest=f, sources=boundaries, c0=self.c0,
+                    dest=f, sources=guarded, c0=self.c0,
+                    r0=self.repulsion * self.h0))
+            if self.surface_guard:
+                eqs.append(SurfaceRepulsion(
+                    dest=f, sources=self.rigid_bodies, c0=self.c0,
                     r0=self.repulsion * self.h0))
             if any(self.gravity):
                 gx, gy, gz = self.gravity
@@ -470,7 +512,8 @@ class SPHDEMScheme(Scheme):
         friction, and lowers the solver's time step to the DEM limit."""
         for pa in particles:
             if pa.name in self.fluids:
-                self._ensure_properties(pa, FLUID_PROPS, clean)
+                self._ensure_properties(pa, FLUID_PROPS + (
+                    GUARD_FLUID_PROPS if self.surface_guard else ()), clean)
                 pa.set_output_arrays(list(FLUID_OUTPUT))
             elif pa.name in self.walls:
                 self._ensure_properties(pa, WALL_PROPS, clean)
@@ -483,6 +526,8 @@ class SPHDEMScheme(Scheme):
                 if self.fluids:
                     props += IMMERSED_PROPS
                     output += IMMERSED_OUTPUT
+                if self.surface_guard:
+                    props += GUARDED_PROPS
                 self._ensure_properties(pa, props, clean)
                 pa.set_output_arrays(list(output))
 
@@ -512,6 +557,17 @@ class SPHDEMScheme(Scheme):
             raise ValueError('make_rigid_bodies: bodies immersed in fluid '
                              'need mass_properties (see sph_dem.geometry.'
                              'solid_body); their members carry fluid mass.')
+        if self.surface_guard and not np.any(members.depth > 0.0):
+            raise ValueError(
+                'make_rigid_bodies: %r has no surface normals, which the '
+                'surface safeguard needs (body_guard=\'surface\'): call '
+                'sph_dem.geometry.add_surface_layer on the members, or use '
+                'body_guard=\'proximity\'.' % members.name)
+        if self.surface_guard:
+            first = sum(b.members.get_number_of_particles()
+                        for b in self.bodies)
+            members.key[:] = first + np.arange(
+                members.get_number_of_particles())
         bodies = RigidBodies(members, name=name, inertia=inertia,
                              omega=omega, mass_properties=mass_properties,
                              gravity=self.gravity if gravity is None

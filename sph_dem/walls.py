@@ -79,8 +79,9 @@ class AdamiWallState(Equation):
 
 
 class BoundaryRepulsion(Equation):
-    r"""No-penetration safeguard of fluid particles against wall and body
-    particles closer than :math:`r_0` (ours; not in the paper):
+    r"""No-penetration safeguard of fluid particles against wall particles
+    (and body particles, with the scheme's ``body_guard='proximity'``)
+    closer than :math:`r_0` (ours; not in the paper):
 
     .. math::
         \frac{d\mathbf{v}_a}{dt} \mathrel{+}= \sum_{w:\,r_{aw} < r_0}
@@ -118,6 +119,76 @@ class BoundaryRepulsion(Equation):
             d_au[d_idx] += f * XIJ[0]
             d_av[d_idx] += f * XIJ[1]
             d_aw[d_idx] += f * XIJ[2]
+
+
+class SurfaceRepulsion(Equation):
+    r"""No-penetration safeguard of fluid particles against a body's
+    surface (ours; not in the paper): a push along the surface's outward
+    normal that acts only on fluid inside the surface,
+
+    .. math::
+        \frac{d\mathbf{v}_a}{dt} \mathrel{+}= \frac{c_0^2}{r_0^2}
+        \max(0, -s_a)\,\mathbf{n}_b \quad (r_{ab} < r_0), \qquad
+        s_a = (\mathbf{x}_a - \mathbf{x}_b)\cdot\mathbf{n}_b - d_b,
+
+    with *b* the member of the body's outer layer nearest to *a*,
+    :math:`\mathbf{n}_b` the outward normal of the body's surface there
+    and :math:`d_b` the member's depth below the surface along it (``nx,
+    ny, nz`` and ``depth``, :func:`sph_dem.geometry.add_surface_layer`;
+    ``depth`` is zero deeper in). :math:`s_a` is the fluid particle's
+    height above the surface's tangent plane.
+
+    :class:`BoundaryRepulsion` pushes fluid that comes within
+    :math:`r_0` of any body particle. On a curved, moving body the fluid's
+    lattice does not fit the body's, fluid outside the surface comes that
+    close all the time, and the reaction brakes the body: with it a
+    density-500 cylinder entering water at D/dx = 20 penetrated 0.078 D RMS
+    from BEM, 0.035 D without it (docs/validation.md). Here the surface is
+    the body's own (``inside``), not its lattice fill, whose staircase
+    corners stand out of a curved surface into the fluid. The push also
+    needs the fluid particle within :math:`r_0` of *b*: any fluid particle
+    that crosses the outer layer passes within 0.71 spacings of one of its
+    members, inside :math:`r_0` = 0.75 spacings, while the fluid beside a
+    member, on its lattice point one spacing away, is left alone.
+
+    Its stiffness :math:`c_0^2/r_0^2` stops fluid running in at up to
+    :math:`0.67 c_0` within half a spacing, and is stable at the acoustic
+    time step. Only the nearest outer member pushes, so that a fluid
+    particle near several is pushed once. The loop finds it and keeps its
+    estimate in the fluid's ``guard_*`` properties;
+    :class:`sph_dem.coupling.SurfaceRepulsionReaction` gives that member
+    (known by its ``key``) the reaction.
+    """
+
+    def __init__(self, dest, sources, c0, r0):
+        self.k = c0 * c0 / (r0 * r0)
+        self.r0 = r0
+        super().__init__(dest, sources)
+
+    def initialize(self, d_idx, d_guard_r, d_guard_s, d_guard_key):
+        d_guard_r[d_idx] = 1e30
+        d_guard_s[d_idx] = 0.0
+        d_guard_key[d_idx] = -1.0
+
+    def loop(self, d_idx, s_idx, d_guard_r, d_guard_s, d_guard_nx,
+             d_guard_ny, d_guard_nz, d_guard_key, s_nx, s_ny, s_nz, s_depth,
+             s_key, XIJ, RIJ):
+        if s_depth[s_idx] > 0.0 and RIJ < d_guard_r[d_idx]:
+            d_guard_r[d_idx] = RIJ
+            d_guard_s[d_idx] = (XIJ[0] * s_nx[s_idx] + XIJ[1] * s_ny[s_idx] +
+                                XIJ[2] * s_nz[s_idx] - s_depth[s_idx])
+            d_guard_nx[d_idx] = s_nx[s_idx]
+            d_guard_ny[d_idx] = s_ny[s_idx]
+            d_guard_nz[d_idx] = s_nz[s_idx]
+            d_guard_key[d_idx] = s_key[s_idx]
+
+    def post_loop(self, d_idx, d_au, d_av, d_aw, d_guard_r, d_guard_s,
+                  d_guard_nx, d_guard_ny, d_guard_nz):
+        if d_guard_s[d_idx] < 0.0 and d_guard_r[d_idx] < self.r0:
+            f = -self.k * d_guard_s[d_idx]
+            d_au[d_idx] += f * d_guard_nx[d_idx]
+            d_av[d_idx] += f * d_guard_ny[d_idx]
+            d_aw[d_idx] += f * d_guard_nz[d_idx]
 
 
 def wall_layers(kernel, hdx):

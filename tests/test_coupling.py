@@ -14,15 +14,16 @@ from pysph.tools.sph_evaluator import SPHEvaluator
 
 from conftest import load_example
 from sph_dem.analysis import read_results
-from sph_dem.coupling import FluidForceOnBody
+from sph_dem.coupling import FluidForceOnBody, SurfaceRepulsionReaction
 from sph_dem.fluid import (LaminarViscosityGhost, MonaghanArtificialViscosity,
                            PressureGradient, VISCOUS_ETA)
-from sph_dem.geometry import round_body, solid_body
+from sph_dem.geometry import (add_surface_layer, particle_array, round_body,
+                              solid_body)
 from sph_dem.integrator import KickDriftKickIntegrator, RigidBodyKDKIntegrator
-from sph_dem.walls import BoundaryRepulsion
+from sph_dem.walls import BoundaryRepulsion, SurfaceRepulsion
 from sph_dem.rigid_body import MassProperties, RigidBodies
-from sph_dem.scheme import (FLUID_PROPS, IMMERSED_PROPS, MEMBER_PROPS,
-                            SPHDEMScheme)
+from sph_dem.scheme import (FLUID_PROPS, GUARD_FLUID_PROPS, IMMERSED_PROPS,
+                            MEMBER_PROPS, SPHDEMScheme)
 
 H, NU, ALPHA, C0 = 0.1, 1e-3, 0.2, 20.0
 R0 = 0.5 * H        # one member-fluid pair is closer: the repulsion acts
@@ -119,6 +120,48 @@ def test_fluid_force_on_body_by_hand(evaluated):
                                rtol=1e-10)
 
 
+def test_surface_repulsion_pushes_only_fluid_inside_the_surface_by_hand():
+    # Two outer members with their surface normals and depths, and one
+    # deeper member without them, which never pushes.
+    member = get_particle_array(
+        name='member', x=[0.0, 0.1, 0.0], y=[0.0, 0.0, -0.1],
+        nx=[0.0, 0.6, 0.0], ny=[1.0, 0.8, 0.0], depth=[0.05, 0.04, 0.0],
+        key=[7.0, 8.0, 9.0], h=np.full(3, H), m=np.ones(3))
+    for prop in ('nz', 'fx', 'fy', 'fz'):
+        member.add_property(prop)
+    fluid = get_particle_array(
+        name='fluid', x=[0.01, 0.13, -0.01, 0.0], y=[0.03, 0.02, -0.06, 0.07],
+        m=[1.2, 0.9, 1.05, 1.0], h=np.full(4, H))
+    for prop in FLUID_PROPS + GUARD_FLUID_PROPS:
+        if prop not in fluid.properties:
+            fluid.add_property(prop)
+    SPHEvaluator([fluid, member], [
+        Group([SurfaceRepulsion('fluid', ['member'], c0=C0, r0=R0)]),
+        Group([SurfaceRepulsionReaction('member', ['fluid'], c0=C0, r0=R0)]),
+    ], dim=2, kernel=KERNEL).evaluate()
+    k = C0 ** 2 / R0 ** 2
+    # Heights above the tangent plane of the nearest outer member: 0.02
+    # below member 7's; (0.03, 0.02) from member 8 along (0.6, 0.8), less
+    # its depth 0.04. The third is nearest the deep member; it lies 0.11
+    # below member 7's plane but 0.061 from member 7, beyond r0 = 0.05, and
+    # is not pushed. The last is 0.02 above the plane.
+    s = np.array([0.03 - 0.05, 0.6 * 0.03 + 0.8 * 0.02 - 0.04,
+                  -0.06 - 0.05, 0.07 - 0.05])
+    within_r0 = np.array([1.0, 1.0, 0.0, 1.0])
+    normal = np.array([[0.0, 1.0], [0.6, 0.8], [0.0, 1.0], [0.0, 1.0]])
+    push = k * (within_r0 * np.maximum(0.0, -s))[:, None] * normal
+    assert np.all(push[:2, 1] > 0.0)
+    np.testing.assert_allclose(fluid.guard_s, s, atol=1e-12)
+    np.testing.assert_allclose(np.c_[fluid.au, fluid.av], push, rtol=1e-12,
+                               atol=1e-9)
+    np.testing.assert_allclose(fluid.guard_key, [7.0, 8.0, 7.0, 7.0])
+    mf = np.array([1.2, 0.9, 1.05, 1.0])[:, None]
+    reaction = np.array([-(mf * push)[[0, 2, 3]].sum(axis=0),
+                         -(mf * push)[1], [0.0, 0.0]])
+    np.testing.assert_allclose(np.c_[member.fx, member.fy], reaction,
+                               rtol=1e-12, atol=1e-9)
+
+
 def test_solid_body_keeps_the_layers_the_kernel_sees():
     dx = 0.01
     xy, mass = solid_body(lambda x, y: (np.abs(x) < 0.1) & (np.abs(y) < 0.05),
@@ -130,6 +173,43 @@ def test_solid_body_keeps_the_layers_the_kernel_sees():
     assert mass.inertia[2, 2] == pytest.approx(
         mass.mass * (0.2 ** 2 + 0.1 ** 2) / 12.0)
     assert np.allclose(mass.centre, 0.0, atol=1e-15)
+
+
+def test_surface_layer_finds_the_nearest_point_of_the_surface():
+    dx = 0.01
+
+    def block(x, y):
+        return (np.abs(x) < 0.03) & (np.abs(y) < 0.02)
+
+    def disk(x, y):
+        return np.hypot(x, y) < 0.1
+    xy, _ = solid_body(block, (-0.03, -0.02), (0.03, 0.02), dx, 3, 1000.0,
+                       origin=(0.0, 0.0))
+    members = particle_array('block', xy, dx, 1000.0, 1.2)
+    add_surface_layer(members, block, xy, dx)
+    i, j = np.round(xy[0] / dx - 0.5), np.round(xy[1] / dx - 0.5)
+    normal = np.c_[members.nx, members.ny, members.nz]
+    # A 6 x 4 block of cells: its 16 outer members lie half a spacing below
+    # the nearest face, along that face's normal.
+    outer = (i == -3) | (i == 2) | (j == -2) | (j == 1)
+    np.testing.assert_allclose(members.depth, np.where(outer, 0.005, 0.0),
+                               atol=1e-9)
+    np.testing.assert_allclose(normal[~outer], 0.0)
+    top = (j == 1) & (np.abs(i + 0.5) < 2)
+    np.testing.assert_allclose(normal[top], [[0.0, 1.0, 0.0]] * 4,
+                               atol=1e-12)
+    # On a disk of 20 spacings, the normals are radial within the 5 degree
+    # search, and the depth is the distance to the circle.
+    xy, _ = solid_body(disk, (-0.1, -0.1), (0.1, 0.1), dx, 3, 1000.0,
+                       origin=(0.0, 0.0))
+    members = particle_array('disk', xy, dx, 1000.0, 1.2)
+    add_surface_layer(members, disk, xy, dx)
+    on = members.depth > 0.0
+    r = np.hypot(xy[0], xy[1])[on]
+    radial = np.c_[xy[0][on], xy[1][on]] / r[:, None]
+    cos = np.sum(radial * np.c_[members.nx, members.ny][on], axis=1)
+    assert np.degrees(np.arccos(np.clip(cos, -1, 1))).max() <= 2.5 + 1e-9
+    np.testing.assert_allclose(members.depth[on], 0.1 - r, atol=1e-4)
 
 
 def test_round_body_has_the_mass_of_the_fill_the_fluid_sees():
@@ -272,9 +352,46 @@ def test_immersed_body_is_a_boundary_of_the_fluid():
     assert ('LaminarViscosityGhost', 'fluid', ('wall', 'body')) in rows
     assert ('AdamiWallState', 'body', ('fluid',)) in rows
     assert ('FluidForceOnBody', 'body', ('fluid',)) in rows
+    # The safeguard: the walls' by proximity, the body's at its surface.
+    assert ('BoundaryRepulsion', 'fluid', ('wall',)) in rows
+    assert ('SurfaceRepulsion', 'fluid', ('body',)) in rows
+    assert ('SurfaceRepulsionReaction', 'body', ('fluid',)) in rows
+    by_proximity = _rows(SPHDEMScheme(rigid_bodies=['body'],
+                                      body_guard='proximity', **FLUID_SCENE))
+    assert ('BoundaryRepulsion', 'fluid', ('wall', 'body')) in by_proximity
+    assert not {'SurfaceRepulsion', 'SurfaceRepulsionReaction'} & \
+        {r[0] for r in by_proximity}
     # No DEM sphere contact or sphere-surface reaction without spheres.
     assert not {'HertzSphereContact', 'HertzSurfaceReaction'} & \
         {r[0] for r in rows}
+
+
+def test_surface_safeguard_keys_are_unique_over_the_bodies():
+    scheme = SPHDEMScheme(rigid_bodies=['disks', 'plate'], **FLUID_SCENE)
+    dx = 0.01
+    made = []
+    for name, inside, lo, hi in (
+            ('disks', lambda x, y: np.hypot(x, y) < 0.03, (-0.03, -0.03),
+             (0.03, 0.03)),
+            ('plate', lambda x, y: (np.abs(x) < 0.05) & (np.abs(y - 0.1) <
+                                                         0.01),
+             (-0.05, 0.09), (0.05, 0.11))):
+        xy, mass = solid_body(inside, lo, hi, dx, 3, 1200.0,
+                              origin=(0.0, 0.0))
+        members = particle_array(name, xy, dx, 1000.0, 1.2,
+                                 body_id=np.zeros(xy[0].size, int))
+        add_surface_layer(members, inside, xy, dx)
+        scheme.setup_properties([members])
+        scheme.make_rigid_bodies(members, name=name + '_bodies',
+                                 mass_properties=[mass])
+        made.append(members)
+    keys = np.concatenate([m.key for m in made])
+    np.testing.assert_array_equal(keys, np.arange(keys.size))
+    bare = particle_array('disks', [np.zeros(1), np.zeros(1)], dx, 1000.0,
+                          1.2, body_id=np.zeros(1, int))
+    scheme.setup_properties([bare])
+    with pytest.raises(ValueError, match='add_surface_layer'):
+        scheme.make_rigid_bodies(bare, mass_properties=[mass])
 
 
 def test_fixed_bodies_are_walls_without_rigid_body_integration():
