@@ -353,8 +353,10 @@ def add_surface_layer(members, inside, coords, dx):
     layer (a lattice neighbour, along an axis or a diagonal, is not
     ``inside``), the direction to the nearest point of the body's surface
     (``nx, ny, nz``, its outward normal there) and the distance to it
-    (``depth``); zero deeper in. The members are at ``coords`` on a
-    lattice of spacing ``dx``.
+    (``depth``); zero deeper in. Where two or three faces' points are as
+    near (a member at an edge or a corner of a box), their directions are
+    ``nx2, ny2, nz2`` and ``nx3, ny3, nz3`` (zero elsewhere). The members
+    are at ``coords`` on a lattice of spacing ``dx``.
 
     The surface is the body's own, ``inside``, not its lattice fill: the
     fill's staircase would put a fluid particle sitting beside a step, on
@@ -368,26 +370,30 @@ def add_surface_layer(members, inside, coords, dx):
     pts = np.c_[tuple(coords)]
     outer = np.linalg.norm(surface_normals(inside, coords, dx), axis=1) > 0.5
     ends = pts[outer]
-    best = np.full(len(ends), np.inf)
-    normal = np.zeros((len(ends), dim))
-    for e in _directions(dim):
+    directions = _directions(dim)
+    distance = np.full((len(directions), len(ends)), np.inf)
+    for j, e in enumerate(directions):
         lo, hi = np.zeros(len(ends)), np.full(len(ends), 2.0 * dx)
         reaches = ~inside(*(ends + hi[:, None] * e).T)
         for _ in range(30):
             mid = 0.5 * (lo + hi)
             still = inside(*(ends + mid[:, None] * e).T)
             lo, hi = np.where(still, mid, lo), np.where(still, hi, mid)
-        nearer = reaches & (hi < best)
-        best[nearer] = hi[nearer]
-        normal[nearer] = e
-    found = np.isfinite(best)
-    n = np.zeros((len(pts), 3))
+        distance[j, reaches] = hi[reaches]
+    best = distance.min(axis=0)
+    found = np.flatnonzero(np.isfinite(best))
+    normals = np.zeros((3, len(pts), 3))
     depth = np.zeros(len(pts))
     index = np.flatnonzero(outer)[found]
-    n[index, :dim] = normal[found]
     depth[index] = best[found]
-    for k, axis in enumerate('xyz'):
-        members.add_property('n' + axis, data=n[:, k].copy())
+    for i, member in zip(found, index):
+        # At an edge or a corner the nearest points of two or three faces
+        # are as near: keep them all.
+        tied = np.flatnonzero(distance[:, i] < best[i] + 1e-6 * dx)[:3]
+        normals[:len(tied), member, :dim] = directions[tied]
+    for k, n in zip(('', '2', '3'), normals):
+        for axis, values in zip('xyz', n.T):
+            members.add_property('n%s%s' % (axis, k), data=values.copy())
     members.add_property('depth', data=depth)
 
 

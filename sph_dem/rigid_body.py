@@ -141,8 +141,13 @@ class RigidBodies:
         self.v = self._sum(w[:, None] * vm) / np.bincount(
             self.bid, w, n)[:, None]
         self.r_body = xm - self.x[self.bid]     # initial frame = body frame
-        self.n_body = (np.c_[members.nx, members.ny, members.nz]
-                       if 'nx' in members.properties else None)
+        # Normals that turn with the body: the surface contact's and the
+        # surface safeguard's (nx, ny, nz), and the safeguard's second and
+        # third at edges and corners (nx2, ..., nz3).
+        self.n_body = {k: np.c_[members.get('nx' + k), members.get('ny' + k),
+                                members.get('nz' + k)]
+                       for k in ('', '2', '3') if 'nx' + k in
+                       members.properties}
         self.R = np.tile(np.eye(3), (n, 1, 1))
         if inertia is None:
             r = self.r_body
@@ -219,9 +224,10 @@ class RigidBodies:
         pa = self.members
         pa.x[:], pa.y[:], pa.z[:] = x.T
         pa.u[:], pa.v[:], pa.w[:] = v.T
-        if self.n_body is not None:
-            n = np.einsum('nij,nj->ni', self.R[self.bid], self.n_body)
-            pa.nx[:], pa.ny[:], pa.nz[:] = n.T
+        for k, n_body in self.n_body.items():
+            n = np.einsum('nij,nj->ni', self.R[self.bid], n_body)
+            for axis, values in zip('xyz', n.T):
+                pa.get('n%s%s' % (axis, k))[:] = values
         if 'au' in pa.properties:
             a_cm = self.F / self.M[:, None] + self.contact_acceleration[:, :3]
             a = a_cm[self.bid] + \

@@ -71,10 +71,11 @@ MEMBER_OUTPUT = ('x', 'y', 'z', 'u', 'v', 'w', 'm', 'h', 'body_id', 'gid',
                  'pid', 'tag')
 IMMERSED_OUTPUT = ('p', 'rho', 'fx', 'fy', 'fz')
 # With the surface safeguard (``body_guard='surface'``): the immersed
-# members' surface normal and depth below it (geometry.add_surface_layer),
+# members' surface normals and depth below it (geometry.add_surface_layer),
 # a key unique over the scene's bodies, and, on the fluid, the estimate of
 # its nearest outer member (walls.SurfaceRepulsion).
-GUARDED_PROPS = ('nx', 'ny', 'nz', 'depth', 'key')
+GUARDED_PROPS = ('nx', 'ny', 'nz', 'nx2', 'ny2', 'nz2', 'nx3', 'ny3', 'nz3',
+                 'depth', 'key')
 GUARD_FLUID_PROPS = ('guard_r', 'guard_s', 'guard_nx', 'guard_ny',
                      'guard_nz', 'guard_key')
 BODY_GUARDS = ('surface', 'proximity')

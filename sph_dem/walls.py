@@ -129,14 +129,21 @@ class SurfaceRepulsion(Equation):
     .. math::
         \frac{d\mathbf{v}_a}{dt} \mathrel{+}= \frac{c_0^2}{r_0^2}
         \max(0, -s_a)\,\mathbf{n}_b \quad (r_{ab} < r_0), \qquad
-        s_a = (\mathbf{x}_a - \mathbf{x}_b)\cdot\mathbf{n}_b - d_b,
+        s_a = \max_k\,(\mathbf{x}_a - \mathbf{x}_b)\cdot\mathbf{n}_{b,k}
+        - d_b,
 
     with *b* the member of the body's outer layer nearest to *a*,
     :math:`\mathbf{n}_b` the outward normal of the body's surface there
     and :math:`d_b` the member's depth below the surface along it (``nx,
     ny, nz`` and ``depth``, :func:`sph_dem.geometry.add_surface_layer`;
     ``depth`` is zero deeper in). :math:`s_a` is the fluid particle's
-    height above the surface's tangent plane.
+    height above the surface's tangent plane. At an edge or a corner of a
+    box two or three faces' nearest points are as near (``nx2``, ...,
+    ``nz3``, zero elsewhere): the body there is the intersection of their
+    half-spaces, and :math:`s_a` the largest height, with
+    :math:`\mathbf{n}_b` that face's normal. One tangent plane there, that
+    of either face, would put fluid above the other face, outside, below
+    the plane: the floating box blew up at 1 s so.
 
     :class:`BoundaryRepulsion` pushes fluid that comes within
     :math:`r_0` of any body particle. On a curved, moving body the fluid's
@@ -171,16 +178,36 @@ class SurfaceRepulsion(Equation):
         d_guard_key[d_idx] = -1.0
 
     def loop(self, d_idx, s_idx, d_guard_r, d_guard_s, d_guard_nx,
-             d_guard_ny, d_guard_nz, d_guard_key, s_nx, s_ny, s_nz, s_depth,
-             s_key, XIJ, RIJ):
+             d_guard_ny, d_guard_nz, d_guard_key, s_nx, s_ny, s_nz, s_nx2,
+             s_ny2, s_nz2, s_nx3, s_ny3, s_nz3, s_depth, s_key, XIJ, RIJ):
         if s_depth[s_idx] > 0.0 and RIJ < d_guard_r[d_idx]:
             d_guard_r[d_idx] = RIJ
+            d_guard_key[d_idx] = s_key[s_idx]
             d_guard_s[d_idx] = (XIJ[0] * s_nx[s_idx] + XIJ[1] * s_ny[s_idx] +
                                 XIJ[2] * s_nz[s_idx] - s_depth[s_idx])
             d_guard_nx[d_idx] = s_nx[s_idx]
             d_guard_ny[d_idx] = s_ny[s_idx]
             d_guard_nz[d_idx] = s_nz[s_idx]
-            d_guard_key[d_idx] = s_key[s_idx]
+            # At an edge or a corner: the body there is the intersection of
+            # the faces' half-spaces, so the height is the largest.
+            h2 = (XIJ[0] * s_nx2[s_idx] + XIJ[1] * s_ny2[s_idx] +
+                  XIJ[2] * s_nz2[s_idx] - s_depth[s_idx])
+            if s_nx2[s_idx] * s_nx2[s_idx] + s_ny2[s_idx] * s_ny2[s_idx] + \
+                    s_nz2[s_idx] * s_nz2[s_idx] > 0.5 and \
+                    h2 > d_guard_s[d_idx]:
+                d_guard_s[d_idx] = h2
+                d_guard_nx[d_idx] = s_nx2[s_idx]
+                d_guard_ny[d_idx] = s_ny2[s_idx]
+                d_guard_nz[d_idx] = s_nz2[s_idx]
+            h3 = (XIJ[0] * s_nx3[s_idx] + XIJ[1] * s_ny3[s_idx] +
+                  XIJ[2] * s_nz3[s_idx] - s_depth[s_idx])
+            if s_nx3[s_idx] * s_nx3[s_idx] + s_ny3[s_idx] * s_ny3[s_idx] + \
+                    s_nz3[s_idx] * s_nz3[s_idx] > 0.5 and \
+                    h3 > d_guard_s[d_idx]:
+                d_guard_s[d_idx] = h3
+                d_guard_nx[d_idx] = s_nx3[s_idx]
+                d_guard_ny[d_idx] = s_ny3[s_idx]
+                d_guard_nz[d_idx] = s_nz3[s_idx]
 
     def post_loop(self, d_idx, d_au, d_av, d_aw, d_guard_r, d_guard_s,
                   d_guard_nx, d_guard_ny, d_guard_nz):

@@ -127,8 +127,11 @@ def test_surface_repulsion_pushes_only_fluid_inside_the_surface_by_hand():
         name='member', x=[0.0, 0.1, 0.0], y=[0.0, 0.0, -0.1],
         nx=[0.0, 0.6, 0.0], ny=[1.0, 0.8, 0.0], depth=[0.05, 0.04, 0.0],
         key=[7.0, 8.0, 9.0], h=np.full(3, H), m=np.ones(3))
-    for prop in ('nz', 'fx', 'fy', 'fz'):
+    for prop in ('nz', 'nx2', 'ny2', 'nz2', 'nx3', 'ny3', 'nz3', 'fx', 'fy',
+                 'fz'):
         member.add_property(prop)
+    # Member 7 sits at a corner: its +x face is as near as its top.
+    member.nx2[0] = 1.0
     fluid = get_particle_array(
         name='fluid', x=[0.01, 0.13, -0.01, 0.0], y=[0.03, 0.02, -0.06, 0.07],
         m=[1.2, 0.9, 1.05, 1.0], h=np.full(4, H))
@@ -140,15 +143,16 @@ def test_surface_repulsion_pushes_only_fluid_inside_the_surface_by_hand():
         Group([SurfaceRepulsionReaction('member', ['fluid'], c0=C0, r0=R0)]),
     ], dim=2, kernel=KERNEL).evaluate()
     k = C0 ** 2 / R0 ** 2
-    # Heights above the tangent plane of the nearest outer member: 0.02
-    # below member 7's; (0.03, 0.02) from member 8 along (0.6, 0.8), less
-    # its depth 0.04. The third is nearest the deep member; it lies 0.11
-    # below member 7's plane but 0.061 from member 7, beyond r0 = 0.05, and
-    # is not pushed. The last is 0.02 above the plane.
+    # Heights above the nearest outer member's planes, the largest of
+    # member 7's two: 0.02 below its top (0.04 inside its side); (0.03,
+    # 0.02) from member 8 along (0.6, 0.8), less its depth 0.04. The third
+    # is nearest the deep member; it lies 0.06 inside member 7's side face
+    # but 0.061 from member 7, beyond r0 = 0.05, and is not pushed. The
+    # last is 0.02 above the top.
     s = np.array([0.03 - 0.05, 0.6 * 0.03 + 0.8 * 0.02 - 0.04,
-                  -0.06 - 0.05, 0.07 - 0.05])
+                  -0.01 - 0.05, 0.07 - 0.05])
     within_r0 = np.array([1.0, 1.0, 0.0, 1.0])
-    normal = np.array([[0.0, 1.0], [0.6, 0.8], [0.0, 1.0], [0.0, 1.0]])
+    normal = np.array([[0.0, 1.0], [0.6, 0.8], [1.0, 0.0], [0.0, 1.0]])
     push = k * (within_r0 * np.maximum(0.0, -s))[:, None] * normal
     assert np.all(push[:2, 1] > 0.0)
     np.testing.assert_allclose(fluid.guard_s, s, atol=1e-12)
@@ -198,6 +202,13 @@ def test_surface_layer_finds_the_nearest_point_of_the_surface():
     top = (j == 1) & (np.abs(i + 0.5) < 2)
     np.testing.assert_allclose(normal[top], [[0.0, 1.0, 0.0]] * 4,
                                atol=1e-12)
+    # A corner member has both faces' normals; the others have one.
+    corner = (i == 2) & (j == 1)
+    second = np.c_[members.nx2, members.ny2, members.nz2]
+    both = np.sort(np.r_[normal[corner], second[corner]], axis=0)
+    np.testing.assert_allclose(both, [[0, 0, 0], [1, 1, 0]], atol=1e-12)
+    assert np.count_nonzero(np.abs(second).sum(axis=1) > 0.5) == 4
+    np.testing.assert_allclose(members.nx3, 0.0)
     # On a disk of 20 spacings, the normals are radial within the 5 degree
     # search, and the depth is the distance to the circle.
     xy, _ = solid_body(disk, (-0.1, -0.1), (0.1, 0.1), dx, 3, 1000.0,
