@@ -12,6 +12,7 @@ acceleration ``au, av, aw``, and the extrapolated ghost state
 
 from math import ceil
 
+from compyle.api import declare
 from pysph.sph.equation import Equation
 
 
@@ -180,34 +181,27 @@ class SurfaceRepulsion(Equation):
     def loop(self, d_idx, s_idx, d_guard_r, d_guard_s, d_guard_nx,
              d_guard_ny, d_guard_nz, d_guard_key, s_nx, s_ny, s_nz, s_nx2,
              s_ny2, s_nz2, s_nx3, s_ny3, s_nz3, s_depth, s_key, XIJ, RIJ):
+        n = declare('matrix(9)')
+        k = declare('int')
         if s_depth[s_idx] > 0.0 and RIJ < d_guard_r[d_idx]:
             d_guard_r[d_idx] = RIJ
             d_guard_key[d_idx] = s_key[s_idx]
-            d_guard_s[d_idx] = (XIJ[0] * s_nx[s_idx] + XIJ[1] * s_ny[s_idx] +
-                                XIJ[2] * s_nz[s_idx] - s_depth[s_idx])
-            d_guard_nx[d_idx] = s_nx[s_idx]
-            d_guard_ny[d_idx] = s_ny[s_idx]
-            d_guard_nz[d_idx] = s_nz[s_idx]
-            # At an edge or a corner: the body there is the intersection of
-            # the faces' half-spaces, so the height is the largest.
-            h2 = (XIJ[0] * s_nx2[s_idx] + XIJ[1] * s_ny2[s_idx] +
-                  XIJ[2] * s_nz2[s_idx] - s_depth[s_idx])
-            if s_nx2[s_idx] * s_nx2[s_idx] + s_ny2[s_idx] * s_ny2[s_idx] + \
-                    s_nz2[s_idx] * s_nz2[s_idx] > 0.5 and \
-                    h2 > d_guard_s[d_idx]:
-                d_guard_s[d_idx] = h2
-                d_guard_nx[d_idx] = s_nx2[s_idx]
-                d_guard_ny[d_idx] = s_ny2[s_idx]
-                d_guard_nz[d_idx] = s_nz2[s_idx]
-            h3 = (XIJ[0] * s_nx3[s_idx] + XIJ[1] * s_ny3[s_idx] +
-                  XIJ[2] * s_nz3[s_idx] - s_depth[s_idx])
-            if s_nx3[s_idx] * s_nx3[s_idx] + s_ny3[s_idx] * s_ny3[s_idx] + \
-                    s_nz3[s_idx] * s_nz3[s_idx] > 0.5 and \
-                    h3 > d_guard_s[d_idx]:
-                d_guard_s[d_idx] = h3
-                d_guard_nx[d_idx] = s_nx3[s_idx]
-                d_guard_ny[d_idx] = s_ny3[s_idx]
-                d_guard_nz[d_idx] = s_nz3[s_idx]
+            n[0], n[1], n[2] = s_nx[s_idx], s_ny[s_idx], s_nz[s_idx]
+            n[3], n[4], n[5] = s_nx2[s_idx], s_ny2[s_idx], s_nz2[s_idx]
+            n[6], n[7], n[8] = s_nx3[s_idx], s_ny3[s_idx], s_nz3[s_idx]
+            # At an edge or a corner the body is the intersection of the
+            # faces' half-spaces: the height is the largest over the planes.
+            d_guard_s[d_idx] = -1e30
+            for k in range(3):
+                if n[3 * k] * n[3 * k] + n[3 * k + 1] * n[3 * k + 1] + \
+                        n[3 * k + 2] * n[3 * k + 2] > 0.5:
+                    height = (XIJ[0] * n[3 * k] + XIJ[1] * n[3 * k + 1] +
+                              XIJ[2] * n[3 * k + 2] - s_depth[s_idx])
+                    if height > d_guard_s[d_idx]:
+                        d_guard_s[d_idx] = height
+                        d_guard_nx[d_idx] = n[3 * k]
+                        d_guard_ny[d_idx] = n[3 * k + 1]
+                        d_guard_nz[d_idx] = n[3 * k + 2]
 
     def post_loop(self, d_idx, d_au, d_av, d_aw, d_guard_r, d_guard_s,
                   d_guard_nx, d_guard_ny, d_guard_nz):
