@@ -126,25 +126,20 @@ class SurfaceRepulsionReaction(Equation):
     outer member *b* that pushed each fluid particle *a*:
 
     .. math::
-        \mathbf{F}_b \mathrel{+}= -\sum_{a:\,b\text{ nearest},\,
-        r_{ab} < r_0} m_a \frac{c_0^2}{r_0^2}\max(0, -s_a)\,\mathbf{n}_b
+        \mathbf{F}_b \mathrel{+}= -\sum_{a:\,b\text{ nearest}}
+        m_a\, a_{\mathrm{push},a}\,\mathbf{n}_b
 
-    The fluid particle keeps the ``key`` of its nearest surface particle
-    (unique over all the scene's bodies), so each push has one reaction.
-    Adds to ``fx, fy, fz`` after they are zeroed (:class:`sph_dem.contact.
-    DEMBodyForce`).
+    with :math:`a_{\mathrm{push},a}` the push the fluid particle received
+    (``guard_a``, spring and damping). The fluid particle keeps the ``key``
+    of its nearest surface particle (unique over all the scene's bodies),
+    so each push has one reaction. Adds to ``fx, fy, fz`` after they are
+    zeroed (:class:`sph_dem.contact.DEMBodyForce`).
     """
 
-    def __init__(self, dest, sources, c0, r0):
-        self.k = c0 * c0 / (r0 * r0)
-        self.r0 = r0
-        super().__init__(dest, sources)
-
-    def loop(self, d_idx, s_idx, d_key, d_fx, d_fy, d_fz, s_m, s_guard_r,
-             s_guard_s, s_guard_key, s_guard_nx, s_guard_ny, s_guard_nz):
-        if (s_guard_key[s_idx] == d_key[d_idx] and s_guard_s[s_idx] < 0.0
-                and s_guard_r[s_idx] < self.r0):
-            f = s_m[s_idx] * self.k * s_guard_s[s_idx]
+    def loop(self, d_idx, s_idx, d_key, d_fx, d_fy, d_fz, s_m, s_guard_a,
+             s_guard_key, s_guard_nx, s_guard_ny, s_guard_nz):
+        if s_guard_key[s_idx] == d_key[d_idx]:
+            f = -s_m[s_idx] * s_guard_a[s_idx]
             d_fx[d_idx] += f * s_guard_nx[s_idx]
             d_fy[d_idx] += f * s_guard_ny[s_idx]
             d_fz[d_idx] += f * s_guard_nz[s_idx]

@@ -76,8 +76,8 @@ IMMERSED_OUTPUT = ('p', 'rho', 'fx', 'fy', 'fz')
 # its nearest outer member (walls.SurfaceRepulsion).
 GUARDED_PROPS = ('nx', 'ny', 'nz', 'nx2', 'ny2', 'nz2', 'nx3', 'ny3', 'nz3',
                  'depth', 'key')
-GUARD_FLUID_PROPS = ('guard_r', 'guard_s', 'guard_nx', 'guard_ny',
-                     'guard_nz', 'guard_key')
+GUARD_FLUID_PROPS = ('guard_r', 'guard_s', 'guard_vn', 'guard_a', 'guard_nx',
+                     'guard_ny', 'guard_nz', 'guard_key')
 BODY_GUARDS = ('surface', 'proximity')
 SPHERE_OUTPUT = ('x', 'y', 'z', 'u', 'v', 'w', 'wx', 'wy', 'wz', 'fx', 'fy',
                  'fz', 'm', 'rad', 'h', 'gid', 'pid', 'tag')
@@ -420,8 +420,7 @@ class SPHDEMScheme(Scheme):
                         else self.repulsion * self.h0))
                 if self.surface_guard:
                     eqs.append(SurfaceRepulsionReaction(
-                        dest=b, sources=self.fluids, c0=self.c0,
-                        r0=self.repulsion * self.h0))
+                        dest=b, sources=self.fluids))
                 if self.spheres:
                     eqs.append(HertzSurfaceReaction(
                         dest=b, sources=self.spheres, dim=self.dim,

@@ -124,14 +124,18 @@ class BoundaryRepulsion(Equation):
 
 class SurfaceRepulsion(Equation):
     r"""No-penetration safeguard of fluid particles against a body's
-    surface (ours; not in the paper): a push along the surface's outward
-    normal that acts only on fluid inside the surface,
+    surface (ours; not in the paper): a critically damped push along the
+    surface's outward normal that acts only on fluid inside the surface,
 
     .. math::
-        \frac{d\mathbf{v}_a}{dt} \mathrel{+}= \frac{c_0^2}{r_0^2}
-        \max(0, -s_a)\,\mathbf{n}_b \quad (r_{ab} < r_0), \qquad
+        \frac{d\mathbf{v}_a}{dt} \mathrel{+}= \max\left(0,\,
+        -k\,s_a - 2\sqrt{k}\,v_{n,a}\right) \mathbf{n}_b
+        \quad (s_a < 0,\ r_{ab} < r_0), \qquad k = \frac{c_0^2}{r_0^2},
+
+    .. math::
         s_a = \max_k\,(\mathbf{x}_a - \mathbf{x}_b)\cdot\mathbf{n}_{b,k}
-        - d_b,
+        - d_b, \qquad v_{n,a} = (\mathbf{v}_a - \mathbf{v}_b)\cdot
+        \mathbf{n}_b,
 
     with *b* the member of the body's outer layer nearest to *a*,
     :math:`\mathbf{n}_b` the outward normal of the body's surface there
@@ -161,15 +165,22 @@ class SurfaceRepulsion(Equation):
 
     Its stiffness :math:`c_0^2/r_0^2` stops fluid running in at up to
     :math:`0.67 c_0` within half a spacing, and is stable at the acoustic
-    time step. Only the nearest outer member pushes, so that a fluid
-    particle near several is pushed once. The loop finds it and keeps its
-    estimate in the fluid's ``guard_*`` properties;
+    time step. The damping is critical and never pulls: a particle pushed
+    out leaves the surface without the spring's energy. An undamped spring
+    gave that energy back: at D/dx = 50 and no artificial viscosity, a lone
+    fluid particle in tension on the cylinder's upper side swung in and out
+    of the surface, faster at each swing, ran 4 spacings into the body at
+    48 m/s, and was thrown out of the tank at 62 m/s (docs/validation.md).
+    Only the nearest outer member pushes, so that a fluid particle near
+    several is pushed once. The loop finds it and keeps its estimate in the
+    fluid's ``guard_*`` properties, ``guard_a`` the push;
     :class:`sph_dem.coupling.SurfaceRepulsionReaction` gives that member
     (known by its ``key``) the reaction.
     """
 
     def __init__(self, dest, sources, c0, r0):
         self.k = c0 * c0 / (r0 * r0)
+        self.damping = 2.0 * c0 / r0
         self.r0 = r0
         super().__init__(dest, sources)
 
@@ -178,9 +189,10 @@ class SurfaceRepulsion(Equation):
         d_guard_s[d_idx] = 0.0
         d_guard_key[d_idx] = -1.0
 
-    def loop(self, d_idx, s_idx, d_guard_r, d_guard_s, d_guard_nx,
-             d_guard_ny, d_guard_nz, d_guard_key, s_nx, s_ny, s_nz, s_nx2,
-             s_ny2, s_nz2, s_nx3, s_ny3, s_nz3, s_depth, s_key, XIJ, RIJ):
+    def loop(self, d_idx, s_idx, d_guard_r, d_guard_s, d_guard_vn,
+             d_guard_nx, d_guard_ny, d_guard_nz, d_guard_key, s_nx, s_ny,
+             s_nz, s_nx2, s_ny2, s_nz2, s_nx3, s_ny3, s_nz3, s_depth, s_key,
+             XIJ, VIJ, RIJ):
         n = declare('matrix(9)')
         k = declare('int')
         if s_depth[s_idx] > 0.0 and RIJ < d_guard_r[d_idx]:
@@ -202,14 +214,19 @@ class SurfaceRepulsion(Equation):
                         d_guard_nx[d_idx] = n[3 * k]
                         d_guard_ny[d_idx] = n[3 * k + 1]
                         d_guard_nz[d_idx] = n[3 * k + 2]
+                        d_guard_vn[d_idx] = (VIJ[0] * n[3 * k] +
+                                             VIJ[1] * n[3 * k + 1] +
+                                             VIJ[2] * n[3 * k + 2])
 
     def post_loop(self, d_idx, d_au, d_av, d_aw, d_guard_r, d_guard_s,
-                  d_guard_nx, d_guard_ny, d_guard_nz):
+                  d_guard_vn, d_guard_a, d_guard_nx, d_guard_ny, d_guard_nz):
+        d_guard_a[d_idx] = 0.0
         if d_guard_s[d_idx] < 0.0 and d_guard_r[d_idx] < self.r0:
-            f = -self.k * d_guard_s[d_idx]
-            d_au[d_idx] += f * d_guard_nx[d_idx]
-            d_av[d_idx] += f * d_guard_ny[d_idx]
-            d_aw[d_idx] += f * d_guard_nz[d_idx]
+            d_guard_a[d_idx] = max(0.0, -self.k * d_guard_s[d_idx] -
+                                   self.damping * d_guard_vn[d_idx])
+            d_au[d_idx] += d_guard_a[d_idx] * d_guard_nx[d_idx]
+            d_av[d_idx] += d_guard_a[d_idx] * d_guard_ny[d_idx]
+            d_aw[d_idx] += d_guard_a[d_idx] * d_guard_nz[d_idx]
 
 
 def wall_layers(kernel, hdx):

@@ -122,25 +122,28 @@ def test_fluid_force_on_body_by_hand(evaluated):
 
 def test_surface_repulsion_pushes_only_fluid_inside_the_surface_by_hand():
     # Two outer members with their surface normals and depths, and one
-    # deeper member without them, which never pushes.
+    # deeper member without them, which never pushes. The body moves down.
     member = get_particle_array(
         name='member', x=[0.0, 0.1, 0.0], y=[0.0, 0.0, -0.1],
-        nx=[0.0, 0.6, 0.0], ny=[1.0, 0.8, 0.0], depth=[0.05, 0.04, 0.0],
-        key=[7.0, 8.0, 9.0], h=np.full(3, H), m=np.ones(3))
+        v=[-0.5, -0.5, -0.5], nx=[0.0, 0.6, 0.0], ny=[1.0, 0.8, 0.0],
+        depth=[0.05, 0.04, 0.0], key=[7.0, 8.0, 9.0], h=np.full(3, H),
+        m=np.ones(3))
     for prop in ('nz', 'nx2', 'ny2', 'nz2', 'nx3', 'ny3', 'nz3', 'fx', 'fy',
                  'fz'):
         member.add_property(prop)
     # Member 7 sits at a corner: its +x face is as near as its top.
     member.nx2[0] = 1.0
     fluid = get_particle_array(
-        name='fluid', x=[0.01, 0.13, -0.01, 0.0], y=[0.03, 0.02, -0.06, 0.07],
-        m=[1.2, 0.9, 1.05, 1.0], h=np.full(4, H))
+        name='fluid', x=[0.01, 0.13, -0.01, 0.0, 0.1],
+        y=[0.03, 0.02, -0.06, 0.07, 0.03], u=[0.1, 0.3, 0.0, 0.0, 3.0],
+        v=[-2.0, -0.1, 0.0, 0.0, 3.5], m=[1.2, 0.9, 1.05, 1.0, 1.1],
+        h=np.full(5, H))
     for prop in FLUID_PROPS + GUARD_FLUID_PROPS:
         if prop not in fluid.properties:
             fluid.add_property(prop)
     SPHEvaluator([fluid, member], [
         Group([SurfaceRepulsion('fluid', ['member'], c0=C0, r0=R0)]),
-        Group([SurfaceRepulsionReaction('member', ['fluid'], c0=C0, r0=R0)]),
+        Group([SurfaceRepulsionReaction('member', ['fluid'])]),
     ], dim=2, kernel=KERNEL).evaluate()
     k = C0 ** 2 / R0 ** 2
     # Heights above the nearest outer member's planes, the largest of
@@ -148,20 +151,32 @@ def test_surface_repulsion_pushes_only_fluid_inside_the_surface_by_hand():
     # 0.02) from member 8 along (0.6, 0.8), less its depth 0.04. The third
     # is nearest the deep member; it lies 0.06 inside member 7's side face
     # but 0.061 from member 7, beyond r0 = 0.05, and is not pushed. The
-    # last is 0.02 above the top.
+    # fourth is 0.02 above the top. The last is 0.016 inside member 8's
+    # plane but leaves it fast enough that the damping cancels the spring.
     s = np.array([0.03 - 0.05, 0.6 * 0.03 + 0.8 * 0.02 - 0.04,
-                  -0.01 - 0.05, 0.07 - 0.05])
-    within_r0 = np.array([1.0, 1.0, 0.0, 1.0])
-    normal = np.array([[0.0, 1.0], [0.6, 0.8], [1.0, 0.0], [0.0, 1.0]])
-    push = k * (within_r0 * np.maximum(0.0, -s))[:, None] * normal
-    assert np.all(push[:2, 1] > 0.0)
+                  -0.01 - 0.05, 0.07 - 0.05, 0.8 * 0.03 - 0.04])
+    # Normal speeds relative to the body: in at 1.5 m/s, out at 0.5 m/s
+    # and at 5 m/s.
+    vn = np.array([-2.0 + 0.5, 0.6 * 0.3 + 0.8 * (-0.1 + 0.5), 0.0, 0.0,
+                   0.6 * 3.0 + 0.8 * (3.5 + 0.5)])
+    np.testing.assert_allclose(vn[[0, 1, 4]], [-1.5, 0.5, 5.0])
+    within_r0 = np.array([1.0, 1.0, 0.0, 1.0, 1.0])
+    pushed = within_r0 * (s < 0.0)
+    normal = np.array([[0.0, 1.0], [0.6, 0.8], [1.0, 0.0], [0.0, 1.0],
+                       [0.6, 0.8]])
+    magnitude = pushed * np.maximum(0.0, -k * s - 2.0 * np.sqrt(k) * vn)
+    push = magnitude[:, None] * normal
+    # Spring plus damping, spring less damping, and none at all.
+    assert magnitude[0] > -k * s[0] > 0.0
+    assert 0.0 < magnitude[1] < -k * s[1]
+    assert magnitude[4] == 0.0 and s[4] < 0.0
     np.testing.assert_allclose(fluid.guard_s, s, atol=1e-12)
     np.testing.assert_allclose(np.c_[fluid.au, fluid.av], push, rtol=1e-12,
                                atol=1e-9)
-    np.testing.assert_allclose(fluid.guard_key, [7.0, 8.0, 7.0, 7.0])
-    mf = np.array([1.2, 0.9, 1.05, 1.0])[:, None]
+    np.testing.assert_allclose(fluid.guard_key, [7.0, 8.0, 7.0, 7.0, 8.0])
+    mf = np.array([1.2, 0.9, 1.05, 1.0, 1.1])[:, None]
     reaction = np.array([-(mf * push)[[0, 2, 3]].sum(axis=0),
-                         -(mf * push)[1], [0.0, 0.0]])
+                         -(mf * push)[[1, 4]].sum(axis=0), [0.0, 0.0]])
     np.testing.assert_allclose(np.c_[member.fx, member.fy], reaction,
                                rtol=1e-12, atol=1e-9)
 
