@@ -24,7 +24,6 @@ os.environ.setdefault('OMP_WAIT_POLICY', 'PASSIVE')
 
 from examples_loader import load_example  # noqa: E402
 
-from sph_dem.analysis import BodyHistory  # noqa: E402
 
 
 def run(module, tf, speed, single_rate):
@@ -32,7 +31,7 @@ def run(module, tf, speed, single_rate):
     argv = ['-d', tempfile.mkdtemp(prefix='substeps_'), '--tf', str(tf),
             '--speed', str(speed), '--n-frames', '1']
     app.setup(argv + (['--single-rate'] if single_rate else []))
-    app.body_history = BodyHistory()
+    app.start_records()
     dt = app.solver.dt          # the last step is cut to end at tf
     start = time.perf_counter()
     app.solve()

@@ -21,7 +21,6 @@ os.environ.setdefault('OMP_WAIT_POLICY', 'PASSIVE')
 
 from examples_loader import load_example  # noqa: E402
 
-from sph_dem.analysis import BodyHistory  # noqa: E402
 from sph_dem.scheme import SPHDEMScheme  # noqa: E402
 
 
@@ -46,9 +45,7 @@ def throughput(cls, d_dx, steps, openmp):
     app.setup(['-q', '--disable-output', '--max-steps', str(steps),
                '--d-dx', str(d_dx), '-d', tempfile.mkdtemp(prefix='bench_'),
                '--openmp' if openmp else '--no-openmp'])
-    # Application.run() starts the bodies' record; here the solver is driven
-    # directly, as in the other benchmarks.
-    app.body_history = BodyHistory()
+    app.start_records()
     n = sum(pa.get_number_of_particles() for pa in app.particles)
     start = time.perf_counter()
     app.solver.solve(show_progress=False)

@@ -38,7 +38,6 @@ os.environ.setdefault('OMP_WAIT_POLICY', 'PASSIVE')
 
 from examples_loader import load_example  # noqa: E402
 
-from sph_dem.analysis import BodyHistory  # noqa: E402
 
 # Python-side functions of sph_dem, by what they do.
 PYTHON_PARTS = {
@@ -123,7 +122,7 @@ def main():
     app.setup(argv)
     dt = app.solver.dt
     app.solver.tf = args.steps * dt
-    app.body_history = BodyHistory()
+    app.start_records()
     labels = group_labels(app.equations)
     profile = cProfile.Profile()
     start = time.perf_counter()

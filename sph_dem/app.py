@@ -179,12 +179,18 @@ class SPHDEMApplication(Application):
         after the step but before it advances ``solver.t``."""
         return solver.t + solver.dt
 
-    def run(self, argv=None):
-        self.setup(argv)
+    def start_records(self):
+        """Start the record of ``recorded_bodies`` with the initial state,
+        before the first step (a resumed run has its record back from the
+        checkpoint). :meth:`run` calls it after ``setup``; so must a script
+        that drives the solver itself (the benchmarks)."""
         if self.recorded_bodies is not None and not self.resumed_at:
-            # The initial state, before the first step.
             self.body_history = BodyHistory()
             self.body_history.record(self.solver.t, self.recorded_bodies)
+
+    def run(self, argv=None):
+        self.setup(argv)
+        self.start_records()
         # The code that runs, named in results.json (the tree may change
         # during a long run).
         self.code_version = git_version()
