@@ -45,6 +45,16 @@ from .materials import (hertz_contact_time, hertz_damping_coefficient,
                         tangential_damping_coefficient)
 
 
+def cross(a, b):
+    """Cross product a × b of two 3-vectors, with the operations of
+    ``np.cross`` (so the same bits) but without its general broadcasting,
+    which costs about 30 µs a call. The contact loops below call it for
+    every touching pair: in a settled bed of 54 disks ``np.cross`` took 39 %
+    of a stirred-tank step (docs/stirred_tank.md)."""
+    return np.array((a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
+                     a[0] * b[1] - a[1] * b[0]))
+
+
 class Obstacle:
     """The outer surface of other rigid bodies (e.g. a stirrer with
     prescribed motion) for disk and sphere bodies to touch.
@@ -283,15 +293,15 @@ class BodyContact:
             F[j] -= fn * normal
             if self.friction > 0.0:
                 vc = (bodies.v[i] - bodies.v[j] +
-                      np.cross(w[i], -ri * normal) -
-                      np.cross(w[j], rj * normal))
+                      cross(w[i], -ri * normal) -
+                      cross(w[j], rj * normal))
                 ft = self._tangential((i, j), normal, vc, fn, g_star, r_star,
                                       m_star, self.beta_t, self.friction,
                                       overlap, dt, touching)
                 F[i] += ft
                 F[j] -= ft
-                T[i] += np.cross(-ri * normal, ft)
-                T[j] += np.cross(-rj * normal, ft)
+                T[i] += cross(-ri * normal, ft)
+                T[j] += cross(-rj * normal, ft)
             self._record(overlap, min(ri, rj))
 
     def _sphere_planes(self, bodies, F, T, dt, touching):
@@ -310,13 +320,13 @@ class BodyContact:
                                  mi, self.alpha_wall)
                 F[i] += fn * nrm
                 if self.wall_friction > 0.0:
-                    vc = bodies.v[i] + np.cross(w[i], -ri * nrm)
+                    vc = bodies.v[i] + cross(w[i], -ri * nrm)
                     ft = self._tangential(
                         (i, 'plane', k), nrm, vc, fn, g_star, ri, mi,
                         self.beta_t_wall, self.wall_friction, overlap[i], dt,
                         touching)
                     F[i] += ft
-                    T[i] += np.cross(-ri * nrm, ft)
+                    T[i] += cross(-ri * nrm, ft)
                 self._record(overlap[i], ri)
 
     def _sphere_obstacle(self, k, obstacle, bodies, F, T, dt, touching):
@@ -342,7 +352,7 @@ class BodyContact:
             if overlap <= 0.0 or height <= 0.0:
                 continue
             ri, mi = self.radius[i], bodies.M[i]
-            vc = bodies.v[i] + np.cross(w[i], -ri * nrm) - vs[p]
+            vc = bodies.v[i] + cross(w[i], -ri * nrm) - vs[p]
             fn = self._hertz(overlap, vc @ nrm, e_star, ri, mi,
                              self.alpha_wall)
             f = fn * nrm
@@ -351,12 +361,12 @@ class BodyContact:
                                       ri, mi, self.beta_t_wall,
                                       self.wall_friction, overlap, dt,
                                       touching)
-                T[i] += np.cross(-ri * nrm, ft)
+                T[i] += cross(-ri * nrm, ft)
                 f = f + ft
             F[i] += f
             b = owner[p]
             obstacle.force[b] -= f
-            obstacle.torque[b] -= np.cross(bodies.x[i] - ri * nrm -
+            obstacle.torque[b] -= cross(bodies.x[i] - ri * nrm -
                                            obstacle.bodies.x[b], f)
             self._record(overlap, ri)
 
@@ -375,5 +385,5 @@ class BodyContact:
                 fn = self._hertz(overlap[k], vm[k] @ nrm, e_star, rp,
                                  bodies.M[b], self.alpha_wall)
                 F[b] += fn * nrm
-                T[b] += np.cross(xm[k] - bodies.x[b], fn * nrm)
+                T[b] += cross(xm[k] - bodies.x[b], fn * nrm)
                 self._record(overlap[k], rp)

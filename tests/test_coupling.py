@@ -461,6 +461,20 @@ def test_body_contact_is_hertz_with_damping():
     assert F[0, 1] == 0.0
 
 
+def test_contact_cross_product_has_the_bits_of_numpy_cross():
+    """The contact loops' own cross product must not change a run: same
+    formula and order of operations as ``np.cross``, on vectors of mixed
+    magnitudes where a different order would round differently."""
+    from sph_dem.body_contact import cross
+    rng = np.random.default_rng(5)
+    for _ in range(200):
+        a, b = rng.normal(size=3) * 10.0 ** rng.integers(-6, 6, 3), \
+            rng.normal(size=3) * 10.0 ** rng.integers(-6, 6, 3)
+        assert np.array_equal(cross(a, b), np.cross(a, b))
+    assert np.array_equal(cross(np.array([1.0, 0, 0]), np.array([0, 1.0, 0])),
+                          [0.0, 0.0, 1.0])
+
+
 def test_bodies_starting_inside_the_contact_gap_are_refused():
     """Disks placed 0.5 mm apart with a 1 mm contact gap would be thrown
     apart by the Hertz force of the whole 0.5 mm in the first step."""
