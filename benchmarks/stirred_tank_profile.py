@@ -15,12 +15,18 @@ split into:
 - output and the rest.
 
 Also prints the projected wall time per simulated second, from the step
-size. The first steps (the paddle starts at 1 s) are representative: the
-particle count and the step do not change during a run.
+size. The particle count and the step do not change during a run, but the
+body contacts do: the first steps (the paddle starts at 1 s) have the disks
+falling apart, a settled bed has about 90 touching pairs.
+``--checkpoint DIR`` therefore profiles the steps after the checkpoint of a
+run (stopped or finished: a copy is resumed in a temporary directory, with
+the options the run was started with).
 
     python benchmarks/stirred_tank_profile.py [--steps 300] [--stirrer
         impeller] [--speed 3]
     python benchmarks/stirred_tank_profile.py --dim 3 --steps 40 [--openmp]
+    python benchmarks/stirred_tank_profile.py --checkpoint \\
+        outputs/stirred_tank_study/paddle_rho_2500_v3 --steps 100
 
 ``--dim 3`` profiles ``examples/stirred_tank_3d.py`` (its impeller, at its
 default tip speed unless ``--speed`` is given) instead.
@@ -29,8 +35,10 @@ default tip speed unless ``--speed`` is given) instead.
 import argparse
 import cProfile
 import csv
+import json
 import os
 import pstats
+import shutil
 import tempfile
 import time
 
@@ -95,6 +103,33 @@ def python_times(stats):
     return times
 
 
+def resumed_application(run_dir, out, openmp):
+    """The application of the run in ``run_dir``, set to resume a copy of
+    its checkpoint in ``out``, and its command line."""
+    info_files = [f for f in os.listdir(run_dir) if f.endswith('.info')]
+    checkpoint = os.path.join(run_dir, 'checkpoint.pkl')
+    if len(info_files) != 1 or not os.path.exists(checkpoint):
+        raise SystemExit('--checkpoint: %s needs one .info file and '
+                         'checkpoint.pkl (a run of a stirred-tank example).'
+                         % run_dir)
+    with open(os.path.join(run_dir, info_files[0])) as f:
+        info = json.load(f)
+    shutil.copy(checkpoint, out)
+    argv, skip = [], False
+    for a in info['args']:
+        if skip or a in ('-d', '--directory'):
+            skip = not skip
+            continue
+        if not a.startswith('--resume'):
+            argv.append(a)
+    argv += ['-d', out, '--resume'] + (['--openmp'] if openmp else [])
+    script = {'stirred_tank_mixing': ('stirred_tank_mixing.py',
+                                      'StirredTankMixing'),
+              'stirred_tank_3d': ('stirred_tank_3d.py', 'StirredTank3D')}
+    module, cls = script[info['fname']]
+    return getattr(load_example(module), cls)(fname=info['fname']), argv
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument('--steps', type=int, default=300)
@@ -106,11 +141,17 @@ def main():
     parser.add_argument('--dim', type=int, choices=(2, 3), default=2)
     parser.add_argument('--openmp', action='store_true',
                         help="PySPH's --openmp (threads: OMP_NUM_THREADS).")
+    parser.add_argument('--checkpoint', metavar='DIR', default=None,
+                        help='Profile the steps after the checkpoint of the '
+                        'run in DIR (its own options; --stirrer, --speed and '
+                        '--dim are then ignored).')
     args = parser.parse_args()
     out = tempfile.mkdtemp(prefix='stirred_profile_')
     argv = ['-d', out, '--n-frames', '1'] + (['--openmp'] if args.openmp
                                              else [])
-    if args.dim == 2:
+    if args.checkpoint:
+        app, argv = resumed_application(args.checkpoint, out, args.openmp)
+    elif args.dim == 2:
         app = load_example('stirred_tank_mixing.py').StirredTankMixing()
         argv += ['--stirrer', args.stirrer, '--speed',
                  str(3.0 if args.speed is None else args.speed)]
@@ -121,22 +162,23 @@ def main():
             argv += ['--speed', str(args.speed)]
     app.setup(argv)
     dt = app.solver.dt
-    app.solver.tf = args.steps * dt
+    t0, count0 = app.solver.t, app.solver.count
+    app.solver.tf = t0 + args.steps * dt
     app.start_records()
     labels = group_labels(app.equations)
     profile = cProfile.Profile()
     start = time.perf_counter()
     profile.runcall(app.solve)
     wall = time.perf_counter() - start
-    steps = app.solver.count
+    steps = app.solver.count - count0
     parts = compiled_times(out, labels)
     parts.update(python_times(pstats.Stats(profile)))
     parts['rest'] = wall - sum(parts.values())
     n = sum(pa.get_number_of_particles() for pa in app.particles)
-    print('stirred tank (%dD, %s, %g m/s, D/dx = %g): %d particles, '
-          'dt = %.3e s, %d steps in %.1f s (%.1f ms a step)' % (
-              args.dim, args.stirrer, app.options.speed, app.options.d_dx,
-              n, dt, steps, wall,
+    print('stirred tank (%s, %g m/s, D/dx = %g): %d particles, dt = %.3e s, '
+          '%d steps from t = %g s in %.1f s (%.1f ms a step)' % (
+              args.checkpoint or '%dD, %s' % (args.dim, args.stirrer),
+              app.options.speed, app.options.d_dx, n, dt, steps, t0, wall,
               1e3 * wall / steps))
     print('projected wall time per simulated second: %.0f s'
           % (wall / steps / dt))
