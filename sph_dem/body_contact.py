@@ -367,7 +367,7 @@ class BodyContact:
             b = owner[p]
             obstacle.force[b] -= f
             obstacle.torque[b] -= cross(bodies.x[i] - ri * nrm -
-                                           obstacle.bodies.x[b], f)
+                                        obstacle.bodies.x[b], f)
             self._record(overlap, ri)
 
     def _points_on_planes(self, bodies, F, T):
