@@ -462,9 +462,10 @@ def test_body_contact_is_hertz_with_damping():
 
 
 def test_contact_cross_product_has_the_bits_of_numpy_cross():
-    """The contact loops' own cross product must not change a run: same
-    formula and order of operations as ``np.cross``, on vectors of mixed
-    magnitudes where a different order would round differently."""
+    """The contact loops' own cross product must not change a run: bit for
+    bit the result of ``np.cross``, on vectors of mixed magnitudes (a
+    different formula, e.g. with a fused or reordered product, would round
+    differently on some of them)."""
     from sph_dem.body_contact import cross
     rng = np.random.default_rng(5)
     for _ in range(200):
