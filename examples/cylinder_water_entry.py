@@ -7,11 +7,13 @@ above the water; it is started touching the surface with that speed.
 Water: rho = 1000, nu = 1e-6, no artificial viscosity (delta-SPH density
 diffusion only). The tank is 8 D wide and 4 D deep: the density-1000
 cylinder reaches 2.5 D by t = 0.16 s, and the published script's 0.3 m of
-water let the bottom feel it. The walls rise 4 D above the water at the
-benchmark speed, and by the square of the speed ratio more for a fast entry
-(``--speed``), as the splash's run-up on the walls goes as v^2 / g: at twice
-the speed the run-up reached the top of 4 D walls by t = 0.16 s, still
-rising at 2.3 m/s, and spilled over it.
+water let the bottom feel it. The walls rise 8 D above the water at the
+benchmark speed: at D/dx = 80 spray from the splash hit the side walls at
+0.1 s, 0.31 m up and rising at 2.6 m/s (an apex 6 D up), and went over 4 D
+walls at 0.155 s. For a fast entry (``--speed``) they rise 4 D times the
+square of the speed ratio, if that is more, as the splash's run-up on the
+walls goes as v^2 / g: at twice the speed the run-up reached the top of 4 D
+walls by t = 0.16 s, still rising at 2.3 m/s, and spilled over it.
 
 Compared with the experiment (Greenhow & Lin), the BEM solution of Sun &
 Faltinsen (2006) and the delta-plus-SPH of Sun et al. (2018): penetration
@@ -115,7 +117,7 @@ class CylinderWaterEntry(SPHDEMApplication):
         require_positive('--speed', o.speed)
         self.dx = D / o.d_dx
         self.freeboard = self.dx * np.ceil(
-            4 * D * max(1.0, (o.speed / V0) ** 2) / self.dx - 1e-6)
+            max(8 * D, 4 * D * (o.speed / V0) ** 2) / self.dx - 1e-6)
         c0 = o.c0_factor * o.speed
         self.scheme.configure(c0=c0, h0=o.hdx * self.dx, u_max=o.speed,
                               gravity=(0.0, -G, 0.0))
