@@ -10,10 +10,11 @@ cylinder reaches 2.5 D by t = 0.16 s, and the published script's 0.3 m of
 water let the bottom feel it. The walls rise 8 D above the water at the
 benchmark speed: at D/dx = 80 spray from the splash hit the side walls at
 0.1 s, 0.31 m above the water and rising at 2.6 m/s (an apex 6 D up), and
-went over 4 D walls at 0.155 s. For a fast entry (``--speed``) they rise 4 D times the
-square of the speed ratio, if that is more, as the splash's run-up on the
-walls goes as v^2 / g: at twice the speed the run-up reached the top of 4 D
-walls by t = 0.16 s, still rising at 2.3 m/s, and spilled over it.
+went over 4 D walls at 0.155 s. For a fast entry (``--speed``) they rise
+4 D times the square of the speed ratio, if that is more, as the splash's
+run-up on the walls goes as v^2 / g: at twice the speed the run-up reached
+the top of 4 D walls by t = 0.16 s, still rising at 2.3 m/s, and spilled
+over it.
 
 Compared with the experiment (Greenhow & Lin), the BEM solution of Sun &
 Faltinsen (2006) and the delta-plus-SPH of Sun et al. (2018): penetration
