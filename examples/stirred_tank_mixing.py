@@ -55,9 +55,9 @@ import numpy as np
 from sph_dem.analysis import BodyHistory
 from sph_dem.app import StirredTankApplication
 from sph_dem.body_contact import Obstacle
-from sph_dem.geometry import (box_union, lattice_box, particle_array,
-                              round_body, solid_body, still_water_tank,
-                              surface_normals)
+from sph_dem.geometry import (add_surface_layer, box_union, lattice_box,
+                              particle_array, round_body, solid_body,
+                              still_water_tank, surface_normals)
 from sph_dem.mixing import mixing_series
 from sph_dem.rigid_body import MassProperties
 from sph_dem.scheme import PlaneWall, SPHDEMScheme
@@ -123,8 +123,8 @@ class StirredTankMixing(StirredTankApplication):
 
     def create_scheme(self):
         # The study's cases ran with the safeguard by proximity at the
-        # bodies too; the surface safeguard is not yet tested on them
-        # (docs/stirred_tank.md).
+        # bodies too; --body-guard surface runs the surface form, compared
+        # with it over the first strokes in docs/stirred_tank.md.
         return SPHDEMScheme(dim=2, fluids=['fluid'], walls=['wall'],
                             rigid_bodies=['disks', 'stirrer'], rho0=RHO0,
                             c0=1.0, h0=1.0, nu=NU, alpha=0.1,
@@ -191,10 +191,15 @@ class StirredTankMixing(StirredTankApplication):
         radius = np.where(pop == 0, *self.radii())
         stir_inside, stir_c, motion, boxes = self.stirrer_shape()
 
+        def in_disk(k):
+            (xc, yc), r = centres[k], radius[k]
+            return lambda x, y: (x - xc) ** 2 + (y - yc) ** 2 < r * r
+        in_disks = [in_disk(k) for k in range(len(centres))]
+
         def in_stirrer_or_disk(x, y):
             out = stir_inside(x, y)
-            for (xc, yc), r in zip(centres, radius):
-                out |= (x - xc) ** 2 + (y - yc) ** 2 < r * r
+            for inside in in_disks:
+                out |= inside(x, y)
             return out
         fluid, wall = still_water_tank(dx, WIDTH, DEPTH, WALL_HEIGHT, o.hdx,
                                        layers, RHO0, self.scheme.c0, G,
@@ -216,6 +221,9 @@ class StirredTankMixing(StirredTankApplication):
                                     7800.0, origin=(0.0, 0.0))
         stirrer = particle_array('stirrer', st_xy, dx, RHO0, o.hdx,
                                  body_id=np.zeros(st_xy[0].size, int))
+        if self.scheme.surface_guard:
+            add_surface_layer(disks, in_disks, (disks.x, disks.y), dx)
+            add_surface_layer(stirrer, stir_inside, st_xy, dx)
         self.scheme.setup_properties([fluid, wall, disks, stirrer])
         stirrer_bodies = self.scheme.make_rigid_bodies(
             stirrer, name='stirrer_body', mass_properties=[MassProperties(

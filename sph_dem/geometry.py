@@ -365,10 +365,36 @@ def add_surface_layer(members, inside, coords, dx):
     along directions every 5 degrees in 2D and 426 over the sphere in 3D,
     the axes and diagonals among them, so that a flat face parallel to an
     axis gets its exact normal and depth.
+
+    ``inside`` is one function for all the members, or a sequence of them,
+    one for each body of ``members.body_id``. Bodies less than two spacings
+    apart need their own: a search from one body's member must not end
+    inside its neighbour.
     """
     dim = len(coords)
     pts = np.c_[tuple(coords)]
-    outer = np.linalg.norm(surface_normals(inside, coords, dx), axis=1) > 0.5
+    normals = np.zeros((3, len(pts), 3))
+    depth = np.zeros(len(pts))
+    if callable(inside):
+        parts = [(inside, np.arange(len(pts)))]
+    else:
+        body = members.body_id.astype(int)
+        parts = [(f, np.flatnonzero(body == b)) for b, f in enumerate(inside)]
+    for body_inside, sel in parts:
+        normals[:, sel], depth[sel] = _nearest_surface(body_inside, pts[sel],
+                                                       dx)
+    for k, n in zip(('', '2', '3'), normals):
+        for axis, values in zip('xyz', n.T):
+            members.add_property('n%s%s' % (axis, k), data=values.copy())
+    members.add_property('depth', data=depth)
+
+
+def _nearest_surface(inside, pts, dx):
+    """Normals (3, n, 3) and depths (n) of :func:`add_surface_layer` for
+    the lattice points ``pts`` (n, dim) of one solid."""
+    dim = pts.shape[1]
+    outer = np.linalg.norm(surface_normals(inside, tuple(pts.T), dx),
+                           axis=1) > 0.5
     ends = pts[outer]
     directions = _directions(dim)
     distance = np.full((len(directions), len(ends)), np.inf)
@@ -391,10 +417,7 @@ def add_surface_layer(members, inside, coords, dx):
         # are as near: keep them all.
         tied = np.flatnonzero(distance[:, i] < best[i] + 1e-6 * dx)[:3]
         normals[:len(tied), member, :dim] = directions[tied]
-    for k, n in zip(('', '2', '3'), normals):
-        for axis, values in zip('xyz', n.T):
-            members.add_property('n%s%s' % (axis, k), data=values.copy())
-    members.add_property('depth', data=depth)
+    return normals, depth
 
 
 def shrunk(inside, margin, dim):

@@ -238,6 +238,34 @@ def test_surface_layer_finds_the_nearest_point_of_the_surface():
     np.testing.assert_allclose(members.depth[on], 0.1 - r, atol=1e-4)
 
 
+def test_surface_layer_of_bodies_close_together_takes_one_inside_each():
+    """Two disks of D/dx = 5 one spacing apart (the stirred tank's start
+    them 1.5 apart): with their union as ``inside``, searches from the
+    members facing the neighbour end inside it, two spacings out, and miss
+    the nearest point; with one ``inside`` per body (by ``body_id``) every
+    outer member's depth is its distance to its own circle."""
+    dx, radius = 0.022, 0.055
+    centres = [(0.0, 0.0), (2 * radius + dx, 0.0)]
+    parts = [round_body(c, radius, dx, 3, 1050.0)[0] for c in centres]
+    xy = [np.concatenate([p[k] for p in parts]) for k in range(2)]
+    body = np.repeat([0, 1], [p[0].size for p in parts])
+
+    def in_disk(c):
+        return lambda x, y: (x - c[0]) ** 2 + (y - c[1]) ** 2 < radius ** 2
+    each = [in_disk(c) for c in centres]
+    to_circle = radius - np.hypot(xy[0] - np.take(centres, body, 0)[:, 0],
+                                  xy[1] - np.take(centres, body, 0)[:, 1])
+    for inside, exact in (([each[0], each[1]], True),
+                          (lambda x, y: each[0](x, y) | each[1](x, y),
+                           False)):
+        members = particle_array('disks', xy, dx, 1000.0, 1.2,
+                                 body_id=body)
+        add_surface_layer(members, inside, xy, dx)
+        on = members.depth > 0.0
+        error = np.abs(members.depth[on] - to_circle[on]).max()
+        assert (error < 1e-5) == exact, error
+
+
 def test_round_body_has_the_mass_of_the_fill_the_fluid_sees():
     dx, rho = 0.02, 1050.0
     # D/dx = 5: the lattice through the centre holds 21 points (1.07 of

@@ -183,3 +183,43 @@ def test_stirred_tank_lid_closes_the_tank_for_fluid_and_disks(tmp_path):
     assert heights[True][2] == pytest.approx(
         module.WALL_HEIGHT + 0.5 * app.dx)
     assert heights[False][2] > 5 * module.WALL_HEIGHT
+
+
+@pytest.mark.slow
+def test_stirred_tank_surface_guard_gives_disks_and_paddle_their_surface(
+        tmp_path):
+    """``--body-guard surface`` (the study runs ``proximity``): the outer
+    members of each disk carry the distance to their own circle, R - |r|,
+    and its outward normal; the paddle's carry the distance to its nearest
+    face; and the fluid gets the surface safeguard at both bodies."""
+    from conftest import load_example
+    module = load_example('stirred_tank_mixing')
+    app = module.StirredTankMixing()
+    app.setup(['-q', '-d', str(tmp_path), '--tf', '0.001', '--body-guard',
+               'surface'])
+    arrays = {pa.name: pa for pa in app.particles}
+    disks, paddle = arrays['disks'], arrays['stirrer']
+    body = disks.body_id.astype(int)
+    centres, pop = app.disk_centres()
+    radius = np.where(pop == 0, *app.radii())[body]
+    r = np.c_[disks.x, disks.y] - centres[body]
+    distance = np.linalg.norm(r, axis=1)
+    outer = disks.depth > 0
+    assert np.bincount(body[outer]).min() >= 8     # a ring each
+    # Directions every 5 degrees: the nearest point of a circle to within
+    # 1e-5 m (5e-4 dx).
+    np.testing.assert_allclose(disks.depth[outer],
+                               (radius - distance)[outer], atol=1e-5)
+    normal = np.c_[disks.nx, disks.ny][outer]
+    assert np.all(np.sum(normal * r[outer], axis=1) / distance[outer] >
+                  np.cos(np.radians(2.6)))
+    lo, hi = app.stirrer_shape()[3][0]
+    xy = np.c_[paddle.x, paddle.y]
+    to_face = np.minimum(xy - lo, hi - xy).min(axis=1)
+    edge = paddle.depth > 0
+    assert edge.sum() > 0
+    np.testing.assert_allclose(paddle.depth[edge], to_face[edge], atol=1e-9)
+    rows = [(type(eq).__name__, eq.dest, tuple(eq.sources or ()))
+            for stage in app.scheme.get_equations().groups
+            for group in stage for eq in group.equations]
+    assert ('SurfaceRepulsion', 'fluid', ('disks', 'stirrer')) in rows
