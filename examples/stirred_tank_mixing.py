@@ -124,7 +124,7 @@ class StirredTankMixing(StirredTankApplication):
     def create_scheme(self):
         # The study's cases ran with the safeguard by proximity at the
         # bodies too; --body-guard surface runs the surface form, compared
-        # with it over the first strokes in docs/stirred_tank.md.
+        # with it over the first 1.375 s in docs/stirred_tank.md.
         return SPHDEMScheme(dim=2, fluids=['fluid'], walls=['wall'],
                             rigid_bodies=['disks', 'stirrer'], rho0=RHO0,
                             c0=1.0, h0=1.0, nu=NU, alpha=0.1,
