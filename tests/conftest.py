@@ -8,6 +8,13 @@ os.environ.setdefault('OMP_WAIT_POLICY', 'PASSIVE')
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
+def equation_rows(scheme):
+    """(equation class, dest, sources) of every equation of a scheme."""
+    return [(type(eq).__name__, eq.dest, tuple(eq.sources or ()))
+            for stage in scheme.get_equations().groups for group in stage
+            for eq in group.equations]
+
+
 def load_example(name):
     """Import ``examples/<name>.py`` as a module."""
     path = os.path.join(ROOT, 'examples', name + '.py')

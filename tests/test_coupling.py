@@ -12,7 +12,7 @@ from pysph.base.utils import get_particle_array
 from pysph.sph.equation import Group
 from pysph.tools.sph_evaluator import SPHEvaluator
 
-from conftest import load_example
+from conftest import equation_rows, load_example
 from sph_dem.analysis import read_results
 from sph_dem.coupling import FluidForceOnBody, SurfaceRepulsionReaction
 from sph_dem.fluid import (LaminarViscosityGhost, MonaghanArtificialViscosity,
@@ -253,8 +253,8 @@ def test_surface_layer_of_bodies_close_together_takes_one_inside_each():
     def in_disk(c):
         return lambda x, y: (x - c[0]) ** 2 + (y - c[1]) ** 2 < radius ** 2
     each = [in_disk(c) for c in centres]
-    to_circle = radius - np.hypot(xy[0] - np.take(centres, body, 0)[:, 0],
-                                  xy[1] - np.take(centres, body, 0)[:, 1])
+    centre = np.take(centres, body, 0)
+    to_circle = radius - np.hypot(xy[0] - centre[:, 0], xy[1] - centre[:, 1])
     for inside, exact in (([each[0], each[1]], True),
                           (lambda x, y: each[0](x, y) | each[1](x, y),
                            False)):
@@ -392,15 +392,8 @@ FLUID_SCENE = dict(dim=2, fluids=['fluid'], walls=['wall'], rho0=1000.0,
                    c0=20.0, h0=0.01, nu=1e-6, gravity=(0.0, -9.81, 0.0))
 
 
-def _rows(scheme):
-    eqs = scheme.get_equations()
-    return [(type(eq).__name__, eq.dest, tuple(eq.sources or ()))
-            for stage in eqs.groups for group in stage
-            for eq in group.equations]
-
-
 def test_immersed_body_is_a_boundary_of_the_fluid():
-    rows = _rows(SPHDEMScheme(rigid_bodies=['body'], **FLUID_SCENE))
+    rows = equation_rows(SPHDEMScheme(rigid_bodies=['body'], **FLUID_SCENE))
     assert ('ContinuityEquation', 'fluid', ('fluid', 'wall', 'body')) in rows
     assert ('PressureGradient', 'fluid', ('fluid', 'wall', 'body')) in rows
     assert ('LaminarViscosityGhost', 'fluid', ('wall', 'body')) in rows
@@ -410,8 +403,8 @@ def test_immersed_body_is_a_boundary_of_the_fluid():
     assert ('BoundaryRepulsion', 'fluid', ('wall',)) in rows
     assert ('SurfaceRepulsion', 'fluid', ('body',)) in rows
     assert ('SurfaceRepulsionReaction', 'body', ('fluid',)) in rows
-    by_proximity = _rows(SPHDEMScheme(rigid_bodies=['body'],
-                                      body_guard='proximity', **FLUID_SCENE))
+    by_proximity = equation_rows(SPHDEMScheme(
+        rigid_bodies=['body'], body_guard='proximity', **FLUID_SCENE))
     assert ('BoundaryRepulsion', 'fluid', ('wall', 'body')) in by_proximity
     assert not {'SurfaceRepulsion', 'SurfaceRepulsionReaction'} & \
         {r[0] for r in by_proximity}
@@ -453,7 +446,7 @@ def test_fixed_bodies_are_walls_without_rigid_body_integration():
     scheme.configure_solver(tf=1.0)
     integrator = scheme.solver.integrator
     assert type(integrator) is KickDriftKickIntegrator
-    assert 'FluidForceOnBody' not in {r[0] for r in _rows(scheme)}
+    assert 'FluidForceOnBody' not in {r[0] for r in equation_rows(scheme)}
     moving = SPHDEMScheme(rigid_bodies=['body'], **FLUID_SCENE)
     moving.configure_solver(tf=1.0)
     assert isinstance(moving.solver.integrator, RigidBodyKDKIntegrator)

@@ -192,7 +192,7 @@ def test_stirred_tank_surface_guard_gives_disks_and_paddle_their_surface(
     members of each disk carry the distance to their own circle, R - |r|,
     and its outward normal; the paddle's carry the distance to its nearest
     face; and the fluid gets the surface safeguard at both bodies."""
-    from conftest import load_example
+    from conftest import equation_rows, load_example
     module = load_example('stirred_tank_mixing')
     app = module.StirredTankMixing()
     app.setup(['-q', '-d', str(tmp_path), '--tf', '0.001', '--body-guard',
@@ -219,7 +219,5 @@ def test_stirred_tank_surface_guard_gives_disks_and_paddle_their_surface(
     edge = paddle.depth > 0
     assert edge.sum() > 0
     np.testing.assert_allclose(paddle.depth[edge], to_face[edge], atol=1e-9)
-    rows = [(type(eq).__name__, eq.dest, tuple(eq.sources or ()))
-            for stage in app.scheme.get_equations().groups
-            for group in stage for eq in group.equations]
-    assert ('SurfaceRepulsion', 'fluid', ('disks', 'stirrer')) in rows
+    assert ('SurfaceRepulsion', 'fluid', ('disks', 'stirrer')) in \
+        equation_rows(app.scheme)
