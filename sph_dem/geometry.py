@@ -397,15 +397,19 @@ def _nearest_surface(inside, pts, dx):
                            axis=1) > 0.5
     ends = pts[outer]
     directions = _directions(dim)
-    distance = np.full((len(directions), len(ends)), np.inf)
-    for j, e in enumerate(directions):
-        lo, hi = np.zeros(len(ends)), np.full(len(ends), 2.0 * dx)
-        reaches = ~inside(*(ends + hi[:, None] * e).T)
-        for _ in range(30):
-            mid = 0.5 * (lo + hi)
-            still = inside(*(ends + mid[:, None] * e).T)
-            lo, hi = np.where(still, mid, lo), np.where(still, hi, mid)
-        distance[j, reaches] = hi[reaches]
+
+    def inside_at(t):
+        # inside() at ends + t e for every direction e (rows of t) at once
+        return inside(*(ends[None] + t[:, :, None] * directions[:, None]
+                        ).reshape(-1, dim).T).reshape(t.shape)
+    lo = np.zeros((len(directions), len(ends)))
+    hi = np.full(lo.shape, 2.0 * dx)
+    reaches = ~inside_at(hi)
+    for _ in range(30):
+        mid = 0.5 * (lo + hi)
+        still = inside_at(mid)
+        lo, hi = np.where(still, mid, lo), np.where(still, hi, mid)
+    distance = np.where(reaches, hi, np.inf)
     best = distance.min(axis=0)
     found = np.flatnonzero(np.isfinite(best))
     normals = np.zeros((3, len(pts), 3))
