@@ -39,9 +39,9 @@ from scipy.spatial import cKDTree
 from sph_dem.analysis import BodyHistory
 from sph_dem.app import StirredTankApplication
 from sph_dem.body_contact import Obstacle
-from sph_dem.geometry import (box_union, lattice_box, particle_array,
-                              round_body, solid_body, still_water_tank,
-                              surface_normals)
+from sph_dem.geometry import (add_surface_layer, box_union, lattice_box,
+                              particle_array, round_body, solid_body,
+                              still_water_tank, surface_normals)
 from sph_dem.mixing import mixing_series
 from sph_dem.scheme import PlaneWall, SPHDEMScheme
 from sph_dem.stirrers import RotatingImpeller
@@ -77,8 +77,8 @@ class StirredTank3D(StirredTankApplication):
                               gravity=(0.0, -G, 0.0))
 
     def create_scheme(self):
-        # The study's cases ran with the safeguard by proximity at the
-        # bodies too; the surface safeguard is not yet tested on them
+        # As in the 2D study, the safeguard acts by proximity at the
+        # bodies; --body-guard surface runs the surface form
         # (docs/stirred_tank.md).
         return SPHDEMScheme(dim=3, fluids=['fluid'], walls=['wall'],
                             rigid_bodies=['spheres', 'impeller'], rho0=RHO0,
@@ -119,10 +119,16 @@ class StirredTank3D(StirredTankApplication):
         r = 0.5 * D
         imp_inside, motion = self.impeller_shape()
 
+        def in_sphere(c):
+            xc, yc, zc = c
+            return lambda x, y, z: ((x - xc) ** 2 + (y - yc) ** 2
+                                    + (z - zc) ** 2 < r * r)
+        in_spheres = [in_sphere(c) for c in centres]
+
         def solid(x, y, z):
             out = imp_inside(x, y, z)
-            for xc, yc, zc in centres:
-                out |= (x - xc) ** 2 + (y - yc) ** 2 + (z - zc) ** 2 < r * r
+            for inside in in_spheres:
+                out |= inside(x, y, z)
             return out
         fluid, wall = still_water_tank(dx, (LX, LZ), DEPTH, TANK_HEIGHT,
                                        o.hdx, layers, RHO0, self.scheme.c0,
@@ -151,6 +157,10 @@ class StirredTank3D(StirredTankApplication):
                                        7800.0, origin=(0.0, 0.0, 0.0))
         impeller = particle_array('impeller', imp_xyz, dx, RHO0, o.hdx,
                                   body_id=np.zeros(imp_xyz[0].size, int))
+        if self.scheme.surface_guard:
+            add_surface_layer(spheres, in_spheres,
+                              (spheres.x, spheres.y, spheres.z), dx)
+            add_surface_layer(impeller, imp_inside, imp_xyz, dx)
         self.scheme.setup_properties([fluid, wall, spheres, impeller])
         impeller_bodies = self.scheme.make_rigid_bodies(
             impeller, name='impeller_body', mass_properties=[imp_mass])

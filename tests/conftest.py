@@ -24,6 +24,16 @@ def load_example(name):
     return module
 
 
+def example_scene(app, argv):
+    """The particle arrays of an example's Application for ``argv``: what
+    ``Application.setup`` does up to ``create_particles``, without
+    compiling the equations."""
+    app.set_args(argv)
+    app._parse_command_line(force=True)
+    app._process_command_line()
+    return {pa.name: pa for pa in app.create_particles()}
+
+
 @pytest.fixture
 def run_example(tmp_path):
     """Run an example's Application with arguments; return its app."""

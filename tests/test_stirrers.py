@@ -221,3 +221,46 @@ def test_stirred_tank_surface_guard_gives_disks_and_paddle_their_surface(
     np.testing.assert_allclose(paddle.depth[edge], to_face[edge], atol=1e-9)
     assert ('SurfaceRepulsion', 'fluid', ('disks', 'stirrer')) in \
         equation_rows(app.scheme)
+
+
+@pytest.mark.slow
+def test_stirred_tank_3d_surface_guard_gives_spheres_and_impeller_their_surface(
+        tmp_path):
+    """``stirred_tank_3d.py --body-guard surface``: the outer members of
+    each sphere carry the distance to their own sphere, R - |r|, and its
+    outward normal (426 directions: within 7 degrees); the impeller's
+    members carry a depth; and the fluid gets the surface safeguard at
+    both bodies, which take its reaction."""
+    from conftest import equation_rows, example_scene, load_example
+    module = load_example('stirred_tank_3d')
+    app = module.StirredTank3D()
+    arrays = example_scene(app, ['-q', '-d', str(tmp_path), '--tf', '0.001',
+                                 '--body-guard', 'surface'])
+    spheres, impeller = arrays['spheres'], arrays['impeller']
+    body = spheres.body_id.astype(int)
+    centres, _ = app.sphere_centres()
+    r = np.c_[spheres.x, spheres.y, spheres.z] - centres[body]
+    distance = np.linalg.norm(r, axis=1)
+    outer = spheres.depth > 0
+    assert np.bincount(body[outer], minlength=len(centres)).min() >= 26
+    np.testing.assert_allclose(spheres.depth[outer],
+                               (0.5 * module.D - distance)[outer], atol=1e-5)
+    normal = np.c_[spheres.nx, spheres.ny, spheres.nz][outer]
+    assert np.all(np.sum(normal * r[outer], axis=1) / distance[outer] >
+                  np.cos(np.radians(7.0)))
+    # Blades two spacings thick: every member is half a spacing from a
+    # face, but for the eight at the hub, whose nearest surface is one of
+    # the four re-entrant edges where the blades cross.
+    depth = np.round(impeller.depth / app.dx, 6)
+    assert np.count_nonzero(depth == 0.5) == impeller.depth.size - 8
+    assert np.count_nonzero(depth == np.round(0.5 ** 0.5, 6)) == 8
+    inside = app.impeller_shape()[0]
+    xyz = np.c_[impeller.x, impeller.y, impeller.z]
+    n = np.c_[impeller.nx, impeller.ny, impeller.nz]
+    for past, expected in ((-1e-6, True), (1e-6, False)):
+        ends = xyz + (impeller.depth + past)[:, None] * n
+        assert np.all(inside(*ends.T) == expected)
+    rows = equation_rows(app.scheme)
+    assert ('SurfaceRepulsion', 'fluid', ('spheres', 'impeller')) in rows
+    for body_name in ('spheres', 'impeller'):
+        assert ('SurfaceRepulsionReaction', body_name, ('fluid',)) in rows
