@@ -397,19 +397,13 @@ def _nearest_surface(inside, pts, dx):
                            axis=1) > 0.5
     ends = pts[outer]
     directions = _directions(dim)
-
-    def inside_at(t):
-        # inside() at ends + t e for every direction e (rows of t) at once
-        return inside(*(ends[None] + t[:, :, None] * directions[:, None]
-                        ).reshape(-1, dim).T).reshape(t.shape)
-    lo = np.zeros((len(directions), len(ends)))
-    hi = np.full(lo.shape, 2.0 * dx)
-    reaches = ~inside_at(hi)
-    for _ in range(30):
-        mid = 0.5 * (lo + hi)
-        still = inside_at(mid)
-        lo, hi = np.where(still, mid, lo), np.where(still, hi, mid)
-    distance = np.where(reaches, hi, np.inf)
+    # All directions at once, in blocks of members that keep the
+    # (directions, members, dim) points near 10^5.
+    block = max(1, 100000 // len(directions))
+    distance = np.full((len(directions), len(ends)), np.inf)
+    for i in range(0, len(ends), block):
+        distance[:, i:i + block] = _distance_along(
+            inside, ends[i:i + block], directions, dx)
     best = distance.min(axis=0)
     found = np.flatnonzero(np.isfinite(best))
     normals = np.zeros((3, len(pts), 3))
@@ -422,6 +416,23 @@ def _nearest_surface(inside, pts, dx):
         tied = np.flatnonzero(distance[:, i] < best[i] + 1e-6 * dx)[:3]
         normals[:len(tied), member, :dim] = directions[tied]
     return normals, depth
+
+
+def _distance_along(inside, ends, directions, dx):
+    """Distance from each of ``ends`` (n, dim) along each of ``directions``
+    to where ``inside`` turns false, by 30 bisections within two spacings:
+    (directions, n), infinite where two spacings out is still inside."""
+    def inside_at(t):
+        return inside(*(ends[None] + t[:, :, None] * directions[:, None]
+                        ).reshape(-1, ends.shape[1]).T).reshape(t.shape)
+    lo = np.zeros((len(directions), len(ends)))
+    hi = np.full(lo.shape, 2.0 * dx)
+    reaches = ~inside_at(hi)
+    for _ in range(30):
+        mid = 0.5 * (lo + hi)
+        still = inside_at(mid)
+        lo, hi = np.where(still, mid, lo), np.where(still, hi, mid)
+    return np.where(reaches, hi, np.inf)
 
 
 def shrunk(inside, margin, dim):
