@@ -27,7 +27,8 @@ change beyond 1 % or fluid inside the impeller.
 
 Cost: D/dx = 4 (dx = 5 mm) has 84k particles and 28 contact sub-steps a
 step; about 1.8 h per simulated second on one thread (docs/stirred_tank.md;
-only a 0.03 s check has been run).
+no run has gone beyond 0.15 s). ``--body-guard surface`` gives the spheres
+and the impeller the surface form of the no-penetration safeguard.
 
     python examples/stirred_tank_3d.py --tf 0.1            # a short check
     python examples/stirred_tank_3d.py --openmp            # 3 s, hours

@@ -25,9 +25,10 @@ def load_example(name):
 
 
 def example_scene(app, argv):
-    """The particle arrays of an example's Application for ``argv``: what
-    ``Application.setup`` does up to ``create_particles``, without
-    compiling the equations."""
+    """The particle arrays of an example's Application for ``argv``: the
+    steps of ``Application.setup`` (PySPH 1.0b2's, private) up to
+    ``create_particles``, without creating the solver or compiling the
+    equations; what needs the solver (e.g. its step) is not set."""
     app.set_args(argv)
     app._parse_command_line(force=True)
     app._process_command_line()

@@ -229,8 +229,9 @@ def test_stirred_tank_3d_surface_guard_gives_spheres_and_impeller_their_surface(
     """``stirred_tank_3d.py --body-guard surface``: the outer members of
     each sphere carry the distance to their own sphere, R - |r|, and its
     outward normal (426 directions: within 7 degrees); the impeller's
-    members carry a depth; and the fluid gets the surface safeguard at
-    both bodies, which take its reaction."""
+    members carry their depth; and the fluid gets the surface safeguard at
+    both bodies, which take its reaction, and the proximity one at the
+    walls only."""
     from conftest import equation_rows, example_scene, load_example
     module = load_example('stirred_tank_3d')
     app = module.StirredTank3D()
@@ -242,7 +243,7 @@ def test_stirred_tank_3d_surface_guard_gives_spheres_and_impeller_their_surface(
     r = np.c_[spheres.x, spheres.y, spheres.z] - centres[body]
     distance = np.linalg.norm(r, axis=1)
     outer = spheres.depth > 0
-    assert np.bincount(body[outer], minlength=len(centres)).min() >= 26
+    assert outer.all()           # D/dx = 4: every member is an outer one
     np.testing.assert_allclose(spheres.depth[outer],
                                (0.5 * module.D - distance)[outer], atol=1e-5)
     normal = np.c_[spheres.nx, spheres.ny, spheres.nz][outer]
@@ -262,5 +263,6 @@ def test_stirred_tank_3d_surface_guard_gives_spheres_and_impeller_their_surface(
         assert np.all(inside(*ends.T) == expected)
     rows = equation_rows(app.scheme)
     assert ('SurfaceRepulsion', 'fluid', ('spheres', 'impeller')) in rows
+    assert ('BoundaryRepulsion', 'fluid', ('wall',)) in rows
     for body_name in ('spheres', 'impeller'):
         assert ('SurfaceRepulsionReaction', body_name, ('fluid',)) in rows
