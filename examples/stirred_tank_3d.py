@@ -40,9 +40,10 @@ from scipy.spatial import cKDTree
 from sph_dem.analysis import BodyHistory
 from sph_dem.app import StirredTankApplication
 from sph_dem.body_contact import Obstacle
-from sph_dem.geometry import (add_surface_layer, box_union, lattice_box,
-                              particle_array, round_body, solid_body,
-                              still_water_tank, surface_normals)
+from sph_dem.geometry import (add_surface_layer, ball, box_union,
+                              lattice_box, particle_array, round_body,
+                              solid_body, still_water_tank, surface_normals,
+                              union)
 from sph_dem.mixing import mixing_series
 from sph_dem.scheme import PlaneWall, SPHDEMScheme
 from sph_dem.stirrers import RotatingImpeller
@@ -120,20 +121,11 @@ class StirredTank3D(StirredTankApplication):
         r = 0.5 * D
         imp_inside, motion = self.impeller_shape()
 
-        def in_sphere(c):
-            xc, yc, zc = c
-            return lambda x, y, z: ((x - xc) ** 2 + (y - yc) ** 2
-                                    + (z - zc) ** 2 < r * r)
-        in_spheres = [in_sphere(c) for c in centres]
-
-        def solid(x, y, z):
-            out = imp_inside(x, y, z)
-            for inside in in_spheres:
-                out |= inside(x, y, z)
-            return out
+        in_spheres = [ball(c, r) for c in centres]
         fluid, wall = still_water_tank(dx, (LX, LZ), DEPTH, TANK_HEIGHT,
                                        o.hdx, layers, RHO0, self.scheme.c0,
-                                       G, exclude=solid)
+                                       G, exclude=union([imp_inside]
+                                                        + in_spheres))
         coords, ids, masses = [[], [], []], [], []
         for k, c in enumerate(centres):
             pts, mass = round_body(c, r, dx, layers, self.rho[pop[k]])

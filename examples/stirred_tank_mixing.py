@@ -55,9 +55,10 @@ import numpy as np
 from sph_dem.analysis import BodyHistory
 from sph_dem.app import StirredTankApplication
 from sph_dem.body_contact import Obstacle
-from sph_dem.geometry import (add_surface_layer, box_union, lattice_box,
-                              particle_array, round_body, solid_body,
-                              still_water_tank, surface_normals)
+from sph_dem.geometry import (add_surface_layer, ball, box_union,
+                              lattice_box, particle_array, round_body,
+                              solid_body, still_water_tank, surface_normals,
+                              union)
 from sph_dem.mixing import mixing_series
 from sph_dem.rigid_body import MassProperties
 from sph_dem.scheme import PlaneWall, SPHDEMScheme
@@ -191,19 +192,10 @@ class StirredTankMixing(StirredTankApplication):
         radius = np.where(pop == 0, *self.radii())
         stir_inside, stir_c, motion, boxes = self.stirrer_shape()
 
-        def in_disk(k):
-            (xc, yc), r = centres[k], radius[k]
-            return lambda x, y: (x - xc) ** 2 + (y - yc) ** 2 < r * r
-        in_disks = [in_disk(k) for k in range(len(centres))]
-
-        def in_stirrer_or_disk(x, y):
-            out = stir_inside(x, y)
-            for inside in in_disks:
-                out |= inside(x, y)
-            return out
+        in_disks = [ball(c, r) for c, r in zip(centres, radius)]
         fluid, wall = still_water_tank(dx, WIDTH, DEPTH, WALL_HEIGHT, o.hdx,
                                        layers, RHO0, self.scheme.c0, G,
-                                       exclude=in_stirrer_or_disk,
+                                       exclude=union([stir_inside] + in_disks),
                                        closed=o.lid)
         # Disks: dummy layers on lattices through their own centres, with
         # the mass of the fill the fluid sees (else density 1050 floats).

@@ -147,6 +147,26 @@ def box_union(boxes):
     return inside
 
 
+def ball(centre, radius):
+    """``inside(x, y[, z])`` of a disk (2D) or a sphere (3D)."""
+    centre = np.asarray(centre, dtype=float)
+
+    def inside(*coords):
+        return sum((c - a) ** 2 for c, a in zip(coords, centre)) < \
+            radius * radius
+    return inside
+
+
+def union(insides):
+    """``inside(x, y[, z])`` of the union of solids, given by theirs."""
+    def inside(*coords):
+        out = insides[0](*coords)
+        for other in insides[1:]:
+            out = out | other(*coords)
+        return out
+    return inside
+
+
 def solid_body(inside, lo, hi, dx, layers, rho, origin=None):
     """Dummy particles and mass properties of a solid immersed body.
 
