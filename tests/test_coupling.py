@@ -337,8 +337,12 @@ def test_prescribed_motion_is_followed_and_its_force_recorded():
 
 def test_neutral_body_in_still_water(run_example):
     """Buoyancy within 2 %, drift after release at most 0.01 D in 1 s, and
-    a symmetric body that does not turn."""
-    app = run_example('body_in_still_water', 'BodyInStillWater')
+    a symmetric body that does not turn. At D/dx = 5, the resolution of the
+    study's disks, which is cheaper than the example's D/dx = 8 (that
+    docs/validation.md reports); measured 4.8e-5, 0.0054 D and 1.3e-13
+    rad."""
+    app = run_example('body_in_still_water', 'BodyInStillWater', '--dx',
+                      '0.02')
     e = read_results(app.output_dir)['errors']
     assert e['buoyancy_rel'] < 0.02
     assert e['drift_over_D'] <= 0.01
