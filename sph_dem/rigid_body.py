@@ -55,12 +55,24 @@ class MassProperties:
     inertia: np.ndarray
 
 
+def cross_rows(a, b):
+    """a × b row by row, for (n, 3) arrays (either may be one 3-vector).
+    The multiplications and subtractions of ``np.cross`` in its order, so
+    the same bits, without its general broadcasting (``moveaxis`` and the
+    like), which made it about a quarter of a one-body step's time."""
+    a0, a1, a2 = a.T
+    b0, b1, b2 = b.T
+    return np.array((a1 * b2 - a2 * b1, a2 * b0 - a0 * b2,
+                     a0 * b1 - a1 * b0)).T
+
+
 def _skew(w):
     """[w]x for an (n, 3) array: (n, 3, 3)."""
-    z = np.zeros(len(w))
-    return np.stack([np.stack([z, -w[:, 2], w[:, 1]], -1),
-                     np.stack([w[:, 2], z, -w[:, 0]], -1),
-                     np.stack([-w[:, 1], w[:, 0], z], -1)], 1)
+    K = np.zeros((len(w), 3, 3))
+    K[:, 0, 1], K[:, 0, 2] = -w[:, 2], w[:, 1]
+    K[:, 1, 0], K[:, 1, 2] = w[:, 2], -w[:, 0]
+    K[:, 2, 0], K[:, 2, 1] = -w[:, 1], w[:, 0]
+    return K
 
 
 def rotation(w, dt):
@@ -220,7 +232,7 @@ class RigidBodies:
         omega = self.omega
         w = omega[self.bid]
         x = self.x[self.bid] + r
-        v = self.v[self.bid] + np.cross(w, r)
+        v = self.v[self.bid] + cross_rows(w, r)
         pa = self.members
         pa.x[:], pa.y[:], pa.z[:] = x.T
         pa.u[:], pa.v[:], pa.w[:] = v.T
@@ -231,8 +243,8 @@ class RigidBodies:
         if 'au' in pa.properties:
             a_cm = self.F / self.M[:, None] + self.contact_acceleration[:, :3]
             a = a_cm[self.bid] + \
-                np.cross(self.angular_acceleration(omega)[self.bid], r) + \
-                np.cross(w, np.cross(w, r))
+                cross_rows(self.angular_acceleration(omega)[self.bid], r) + \
+                cross_rows(w, cross_rows(w, r))
             pa.au[:], pa.av[:], pa.aw[:] = a.T
 
     def angular_acceleration(self, omega):
@@ -241,7 +253,7 @@ class RigidBodies:
         :math:`\boldsymbol{\alpha} = \mathbf{I}^{-1}(\mathbf{T} -
         \boldsymbol{\omega}\times\mathbf{L})`, with the inertia in the
         global frame."""
-        torque = self.T - np.cross(omega, self.L)
+        torque = self.T - cross_rows(omega, self.L)
         return self.omega_of(self.R, torque) + self.contact_acceleration[:, 3:]
 
     def prescribe(self, body, kinematics):
@@ -290,7 +302,7 @@ class RigidBodies:
         f = np.c_[pa.fx, pa.fy, pa.fz]
         r = np.c_[pa.x, pa.y, pa.z] - self.x[self.bid]
         self.F_members = self._sum(f)
-        self.T_members = self._sum(np.cross(r, f))
+        self.T_members = self._sum(cross_rows(r, f))
         F_other = self.M[:, None] * self.gravity
         T_other = np.zeros((self.n, 3))
         if self.contact is not None:
@@ -312,7 +324,7 @@ class RigidBodies:
             # The force and torque that produce the prescribed motion.
             I_world = self.R[b] @ self.I_body[b] @ self.R[b].T
             self.F[b] = self.M[b] * a
-            self.T[b] = I_world @ alpha + np.cross(w, self.L[b])
+            self.T[b] = I_world @ alpha + cross_rows(w, self.L[b])
             if immersed:
                 reaction = self.added_mass[b] @ np.r_[a, alpha]
                 self.F_members[b] = F0[b] - reaction[:3]
@@ -347,24 +359,24 @@ class RigidBodies:
         G = np.c_[pa.gp_x, pa.gp_y, pa.gp_z]
         a_old = np.c_[pa.au, pa.av, pa.aw]
         w = self.omega
-        c = np.cross(w[self.bid], np.cross(w[self.bid], r))
+        c = cross_rows(w[self.bid], cross_rows(w[self.bid], r))
         # Force at a_d = c_d: the part that does not depend on (a, alpha).
         shift = np.sum(xbar * (c - a_old), axis=1)[:, None] * G
         F0 = self.F_members - self._sum(shift)
-        T0 = self.T_members - self._sum(np.cross(r, shift))
-        g6 = np.c_[G, np.cross(r, G)]
-        q6 = np.c_[xbar, np.cross(r, xbar)]
+        T0 = self.T_members - self._sum(cross_rows(r, shift))
+        g6 = np.c_[G, cross_rows(r, G)]
+        q6 = np.c_[xbar, cross_rows(r, xbar)]
         B = np.zeros((self.n, 6, 6))
         np.add.at(B, self.bid, g6[:, :, None] * q6[:, None, :])
         self.added_mass = B
         I_world = self._world_inertia()
-        rhs = np.c_[F0 + F_other, T0 + T_other - np.cross(w, self.L)]
+        rhs = np.c_[F0 + F_other, T0 + T_other - cross_rows(w, self.L)]
         acc = np.linalg.solve(self._mass_matrix(I_world),
                               rhs[..., None])[..., 0]
         a, alpha = acc[:, :3], acc[:, 3:]
         self.F = self.M[:, None] * a
-        self.T = np.einsum('nij,nj->ni', I_world, alpha) + np.cross(w,
-                                                                     self.L)
+        self.T = (np.einsum('nij,nj->ni', I_world, alpha) +
+                  cross_rows(w, self.L))
         # With contact sub-steps the body moved with the contacts' mean
         # acceleration too, and the fluid pushed back on that.
         reaction = np.einsum('nij,nj->ni', B, self.contact_acceleration)

@@ -5,7 +5,8 @@ import pytest
 from pysph.base.utils import get_particle_array
 
 from sph_dem.analysis import read_results
-from sph_dem.rigid_body import RigidBodies, orthonormalise, rotation
+from sph_dem.rigid_body import (RigidBodies, cross_rows, orthonormalise,
+                                rotation)
 from sph_dem.scheme import MEMBER_PROPS, SPHDEMScheme
 
 from test_scheme import names
@@ -61,6 +62,20 @@ def test_rotation_is_orthonormal_and_exact():
     Q = orthonormalise(skewed)
     np.testing.assert_allclose(Q @ np.transpose(Q, (0, 2, 1)),
                                np.tile(np.eye(3), (2, 1, 1)), atol=1e-14)
+
+
+def test_row_cross_product_has_the_bits_of_numpy_cross():
+    """The bodies' own row-wise cross product must not change a run: bit
+    for bit ``np.cross`` on rows of mixed magnitudes, also with one side a
+    single 3-vector, and the right-handed unit triple."""
+    rng = np.random.default_rng(7)
+    a = rng.normal(size=(500, 3)) * 10.0 ** rng.integers(-6, 6, (500, 3))
+    b = rng.normal(size=(500, 3)) * 10.0 ** rng.integers(-6, 6, (500, 3))
+    assert np.array_equal(cross_rows(a, b), np.cross(a, b))
+    assert np.array_equal(cross_rows(a[3], b), np.cross(a[3], b))
+    assert np.array_equal(cross_rows(a, b[4]), np.cross(a, b[4]))
+    assert np.array_equal(cross_rows(np.eye(3), np.roll(np.eye(3), -1, 0)),
+                          np.roll(np.eye(3), -2, 0))
 
 
 def test_rigid_body_only_scene_is_lean():
