@@ -25,8 +25,8 @@ import numpy as np
 
 from sph_dem.analysis import BodyHistory, read_csv, refdata_dir, rms
 from sph_dem.app import SPHDEMApplication
-from sph_dem.geometry import (disk_mass_properties, particle_array,
-                              solid_body, still_water_tank, add_surface_layer)
+from sph_dem.geometry import (add_surface_layer, ball, disk_mass_properties,
+                              particle_array, solid_body, still_water_tank)
 from sph_dem.scheme import SPHDEMScheme
 from sph_dem.validation import Watchdog, require_positive
 from sph_dem.walls import wall_layers
@@ -75,8 +75,7 @@ class SettlingCylinder(SPHDEMApplication):
         layers = wall_layers(self.scheme.get_kernel(), o.hdx)
         centre = np.array(START)
 
-        def inside(x, y):
-            return (x - centre[0]) ** 2 + (y - centre[1]) ** 2 < 0.25 * D * D
+        inside = ball(centre, 0.5 * D)
         # No gravity in the fluid: a closed channel of uniform density.
         fluid, wall = still_water_tank(dx, WIDTH, HEIGHT, HEIGHT, o.hdx,
                                        layers, RHO_F, self.scheme.c0, 0.0,

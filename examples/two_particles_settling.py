@@ -30,8 +30,9 @@ import numpy as np
 from sph_dem.analysis import BodyHistory, read_csv, refdata_dir, rms
 from sph_dem.app import SPHDEMApplication
 from sph_dem.body_contact import BodyContact
-from sph_dem.geometry import (disk_mass_properties, particle_array,
-                              solid_body, still_water_tank, add_surface_layer)
+from sph_dem.geometry import (add_surface_layer, ball, disk_mass_properties,
+                              particle_array, solid_body, still_water_tank,
+                              union)
 from sph_dem.materials import Material
 from sph_dem.scheme import PlaneWall, SPHDEMScheme
 from sph_dem.validation import Watchdog, require_positive
@@ -89,10 +90,8 @@ class TwoParticlesSettling(SPHDEMApplication):
         o, dx = self.options, self.dx
         layers = wall_layers(self.scheme.get_kernel(), o.hdx)
 
-        def inside(x, y, k=None):
-            which = range(2) if k is None else [k]
-            return np.any([(x - CENTRES[i][0]) ** 2 + (y - CENTRES[i][1]) ** 2
-                           < 0.25 * D * D for i in which], axis=0)
+        disk_insides = [ball(c, 0.5 * D) for c in CENTRES]
+        inside = union(disk_insides)
         # No gravity in the fluid: a closed channel of uniform density.
         fluid, wall = still_water_tank(dx, WIDTH, HEIGHT, HEIGHT, o.hdx,
                                        layers, RHO_F, self.scheme.c0, 0.0,
@@ -102,7 +101,7 @@ class TwoParticlesSettling(SPHDEMApplication):
             c = np.array(c)
             # On the fluid's lattice, the upper disk shifted with its 10 um
             # offset.
-            pts, _ = solid_body(lambda x, y: inside(x, y, k), c - 0.5 * D,
+            pts, _ = solid_body(disk_insides[k], c - 0.5 * D,
                                 c + 0.5 * D, dx, layers, RHO_B,
                                 origin=(c[0] - CENTRES[1][0], 0.0))
             coords[0].append(pts[0])
