@@ -11,7 +11,8 @@ forces, half kick. The members' fluid forces are those the scene starts
 with (zero at t = 0); the compiled fluid loops are not run. Before each
 repetition every body set is put back to the same state, so both variants
 do the same work (the restoring is not timed), and the script checks that
-they end bit-identical.
+they end bit-identical: the bodies' state, their contacts' and the members'
+particle properties.
 
 Prints milliseconds a step for each variant and their ratio.
 
@@ -31,7 +32,8 @@ import numpy as np  # noqa: E402
 
 import sph_dem.rigid_body as rigid_body  # noqa: E402
 from examples_loader import load_example  # noqa: E402
-from sph_dem.checkpoint import object_state, restore_object_state  # noqa
+from sph_dem.checkpoint import (array_state, object_state,  # noqa: E402
+                                restore_object_state)
 from stirred_tank_profile import resumed_application  # noqa: E402
 
 
@@ -60,24 +62,27 @@ def bodies_step(body_sets, t, dt):
 
 
 def timed(objects, body_sets, state, t, dt, steps):
-    """Mean time of the step from ``state`` (the restoring not timed)."""
+    """Mean time of the step from ``state`` (the restoring not timed), and
+    the state and members it ends with."""
     total = 0.0
     for _ in range(steps):
         restore(objects, state)
         start = time.perf_counter()
         bodies_step(body_sets, t, dt)
         total += time.perf_counter() - start
-    return total / steps, saved_state(objects)
+    members = [array_state(b.members) for b in body_sets]
+    return total / steps, (saved_state(objects), members)
 
 
 def same_bits(a, b):
-    """Whether two saved states hold the same numbers, array by array."""
+    """Whether two saved states hold the same bits, number by number."""
     if isinstance(a, dict):
         return a.keys() == b.keys() and all(same_bits(a[k], b[k]) for k in a)
     if isinstance(a, (list, tuple)):
         return len(a) == len(b) and all(map(same_bits, a, b))
-    if isinstance(a, np.ndarray):
-        return np.array_equal(a, b)
+    if isinstance(a, (np.ndarray, float)):
+        a, b = np.asarray(a), np.asarray(b)
+        return a.shape == b.shape and a.tobytes() == b.tobytes()
     return a == b
 
 

@@ -59,7 +59,8 @@ def cross_rows(a, b):
     """a × b row by row, for (n, 3) arrays (either may be one 3-vector).
     The multiplications and subtractions of ``np.cross`` in its order, so
     the same bits, without its general broadcasting (``moveaxis`` and the
-    like), which made it about a quarter of a one-body step's time."""
+    like): under ``cProfile``, ``np.cross`` took a quarter of the steps of a
+    one-body run (docs/stirred_tank.md)."""
     a0, a1, a2 = a.T
     b0, b1, b2 = b.T
     return np.array((a1 * b2 - a2 * b1, a2 * b0 - a0 * b2,

@@ -335,12 +335,12 @@ def test_prescribed_motion_is_followed_and_its_force_recorded():
     np.testing.assert_allclose(bodies.F[0], [4.0, 0.0, 0.0], atol=1e-6)
 
 
+@pytest.mark.slow
 def test_neutral_body_in_still_water(run_example):
     """Buoyancy within 2 %, drift after release at most 0.01 D in 1 s, and
     a symmetric body that does not turn. At D/dx = 5, the resolution of the
-    study's disks, which is cheaper than the example's D/dx = 8 (that
-    docs/validation.md reports); measured 4.8e-5, 0.0054 D and 1.3e-13
-    rad."""
+    study's disks, cheaper than the example's default D/dx = 8 (the table
+    in docs/validation.md); measured 4.8e-5, 0.0054 D and 1.25e-13 rad."""
     app = run_example('body_in_still_water', 'BodyInStillWater', '--dx',
                       '0.02')
     e = read_results(app.output_dir)['errors']
@@ -349,6 +349,7 @@ def test_neutral_body_in_still_water(run_example):
     assert e['max_angle_rad'] < 1e-9
 
 
+@pytest.mark.slow
 def test_heavy_body_resting_on_the_bottom_feels_its_buoyancy(run_example):
     """A square of twice the water density resting on the tank bottom
     (through DEM contact) stays there and the fluid pushes it up with
@@ -361,6 +362,7 @@ def test_heavy_body_resting_on_the_bottom_feels_its_buoyancy(run_example):
     assert e['fluid_inside_body'] == 0
 
 
+@pytest.mark.slow
 def test_light_disk_sinks_at_the_study_resolution(run_example):
     """A disk of density 1050 at D/dx = 5, held 0.5 s, then free: it sinks
     (0.034 m/s at 1 s; with the exact disk mass instead of its fill's it
@@ -519,6 +521,7 @@ def test_bodies_starting_inside_the_contact_gap_are_refused():
     assert ok.contact.largest_overlap == 0.0
 
 
+@pytest.mark.slow
 def test_forced_wedge_slamming_force_lies_between_the_theories(run_example):
     """A wedge driven into water at 5.05 m/s: over 2-10 ms the slamming
     force lies between von Karman's (no pile-up) and Wagner's, as the

@@ -74,6 +74,10 @@ def test_row_cross_product_has_the_bits_of_numpy_cross():
     assert np.array_equal(cross_rows(a, b), np.cross(a, b))
     assert np.array_equal(cross_rows(a[3], b), np.cross(a[3], b))
     assert np.array_equal(cross_rows(a, b[4]), np.cross(a, b[4]))
+    assert np.array_equal(cross_rows(a[3], b[4]), np.cross(a[3], b[4]))
+    # Its result is a transposed (Fortran-ordered) array: as an argument too.
+    assert np.array_equal(cross_rows(a, cross_rows(a, b)),
+                          np.cross(a, np.cross(a, b)))
     assert np.array_equal(cross_rows(np.eye(3), np.roll(np.eye(3), -1, 0)),
                           np.roll(np.eye(3), -2, 0))
 
