@@ -60,7 +60,9 @@ def cross_rows(a, b):
     The multiplications and subtractions of ``np.cross`` in its order, so
     the same bits, without its general broadcasting (``moveaxis`` and the
     like): under ``cProfile``, ``np.cross`` took a quarter of the steps of a
-    one-body run (docs/stirred_tank.md)."""
+    one-body run (docs/stirred_tank.md). The contact loops, which cross one
+    pair of 3-vectors at a time, use the cheaper
+    :func:`sph_dem.body_contact.cross` instead."""
     a0, a1, a2 = a.T
     b0, b1, b2 = b.T
     return np.array((a1 * b2 - a2 * b1, a2 * b0 - a0 * b2,
