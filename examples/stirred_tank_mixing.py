@@ -16,7 +16,7 @@ Stirrers (``--stirrer``):
   and forth at ``--speed`` to 3 D from the right wall
   (:class:`sph_dem.stirrers.PaddleMotion`);
 - ``impeller``: two crossed blades 0.11 m x 0.9 m turning about a shaft at
-  the tank's centre, 5 D above the bottom, with tip speed ``--speed``
+  the tank's centre, 6 D above the bottom, with tip speed ``--speed``
   (:class:`sph_dem.stirrers.RotatingImpeller`).
 
 The stirrer's faces are moved to the nearest cell faces of the fluid
@@ -73,6 +73,11 @@ WALL_HEIGHT = 3 * DEPTH
 COLUMNS = (9 * D, 15 * D, 21 * D)
 PADDLE = (D, 0.75)
 BLADE = (0.9, D)
+# The impeller's shaft height. Its blade tips sweep down to 0.22 m, above a
+# disk lying on the floor with its contact gaps (2 R + 2 dx = 0.154 m). With
+# the shaft at 5 D they swept down to 0.097 m and pressed such disks into the
+# floor (docs/stirred_tank.md, the impeller at 3 m/s).
+SHAFT_HEIGHT = 6 * D
 # Lacey cells: 10 across the tank and 8 up to twice the height of the
 # interface between the two populations at the start, so that the start reads
 # as segregated (M = 0): 0.33 m x 0.53 m, about 3 x 5 disk diameters. With 54
@@ -172,7 +177,7 @@ class StirredTankMixing(StirredTankApplication):
         if o.stirrer == 'paddle':
             boxes = [lattice_box(self.dx, (3 * D, DEPTH), PADDLE)]
         else:
-            c = (0.5 * WIDTH, 5 * D)
+            c = (0.5 * WIDTH, SHAFT_HEIGHT)
             boxes = [lattice_box(self.dx, c, BLADE),
                      lattice_box(self.dx, c, BLADE[::-1])]
         inside = box_union(boxes)

@@ -108,6 +108,30 @@ def test_stirrer_faces_move_onto_fluid_cell_faces():
         np.array([hi[0] + 0.5 * dx]), np.array([lo[1] + 1.5 * dx]))[0]
 
 
+def test_impeller_blades_pass_above_a_disk_lying_on_the_floor():
+    """The 2D study's impeller: the corners of its blades (boxes 0.902 m x
+    0.11 m on the D/dx = 5 lattice, crossed about the shaft at 0.671 m)
+    sweep a circle of radius 0.4543 m, down to 0.2167 m above the floor. A
+    disk lying on the floor reaches 2 R + 2 dx = 0.154 m with its contact
+    gaps to the floor and to the blade, so the tips pass 0.063 m above it.
+    With the shaft at 5 D they swept down to 0.097 m and squeezed it."""
+    from types import SimpleNamespace
+
+    from conftest import load_example
+    module = load_example('stirred_tank_mixing')
+    app = module.StirredTankMixing()
+    app.options = SimpleNamespace(stirrer='impeller', speed=1.0)
+    app.dx = module.D / 5
+    _, centre, _, boxes = app.stirrer_shape()
+    corners = np.array([(x, y) for lo, hi in boxes
+                        for x in (lo[0], hi[0]) for y in (lo[1], hi[1])])
+    swept = np.linalg.norm(corners - centre, axis=1).max()
+    assert swept == pytest.approx(0.4543, abs=1e-4)
+    lowest = centre[1] - swept
+    assert lowest == pytest.approx(0.2167, abs=1e-4)
+    assert lowest - (module.D + 2 * app.dx) > 0.5 * module.D
+
+
 @pytest.mark.parametrize('args, word', [
     (['--densities', '1050'], '--densities'),
     (['--snapshots', '1,x'], '--snapshots'),
