@@ -710,9 +710,17 @@ class StirredTankStudy(PySPHProblem):
     # The contact sub-step change of a59ceb6 moves results by less: they are
     # kept (docs/stirred_tank.md, contact sub-steps).
     since = 'f8429346084a45748f51dec51b93b0e1998a0e69'
+    # The impeller's shaft was raised from 5 D to 6 D: at 5 D its blade tips
+    # squeezed disks lying on the floor (docs/stirred_tank.md).
+    impeller_since = 'ab0f11971bd78c5f021726d8c641394f6bccc475'
 
     def get_name(self):
         return 'stirred_tank_study'
+
+    def since_for(self, opts):
+        """The oldest code whose results a case with ``opts`` may use."""
+        return self.impeller_since if opts['stirrer'] == 'impeller' \
+            else self.since
 
     def _runs(self):
         for stirrer in ('paddle', 'impeller'):
@@ -748,7 +756,8 @@ class StirredTankStudy(PySPHProblem):
         final, rows, series = {}, [], {}
         for (name, opts), case in zip(self._runs(), self.cases):
             res, source = record_or_results(self.get_name(), name, case,
-                                            opts=opts, since=self.since)
+                                            opts=opts,
+                                            since=self.since_for(opts))
             if res is None or source.startswith('outdated'):
                 rows.append([name, 'not run', source or ''] + [''] * 11)
                 continue

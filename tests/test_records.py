@@ -131,3 +131,26 @@ def test_results_name_the_code_that_made_them(tmp_path):
                          code_version='abc')
     with open(path) as f:
         assert json.load(f)['code_version'] == 'abc'
+
+
+def test_impeller_records_from_before_the_raised_shaft_are_not_used(
+        tmp_path):
+    """The study's impeller cases take results only from code with the
+    shaft at 6 D (``impeller_since``), the paddle cases from the older
+    ``since``: of the committed records at 3 m/s, density 1050, the
+    impeller's (shaft at 5 D) is outdated and the paddle's counts."""
+    sys.path.insert(0, ROOT)
+    import automate
+
+    class Case:     # a case that has not run here: its record is read
+        def input_path(self, *args):
+            return str(tmp_path.joinpath(*args))
+
+    study = automate.StirredTankStudy(str(tmp_path), str(tmp_path / 'fig'))
+    runs = dict(study._runs())
+    sources = {name: automate.record_or_results(
+        study.get_name(), name, Case(), opts=runs[name],
+        since=study.since_for(runs[name]))[1]
+        for name in ('impeller_rho_1050_v3', 'paddle_rho_1050_v3')}
+    assert sources == {'impeller_rho_1050_v3': 'outdated record',
+                       'paddle_rho_1050_v3': 'record'}
