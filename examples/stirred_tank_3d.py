@@ -25,9 +25,18 @@ The runs stop, keeping their outputs, on a NaN, a particle leaving the
 tank, an overlap beyond ``--max-overlap`` (1 % of R), a fluid volume
 change beyond 1 % or fluid inside the impeller.
 
-Cost: D/dx = 4 (dx = 5 mm) has 84k particles and 28 contact sub-steps a
-step; about 1.8 h per simulated second on one thread (docs/stirred_tank.md;
-no run has gone beyond 0.15 s). ``--body-guard surface`` gives the spheres
+Kernel: Wendland C2 (PySPH's ``WendlandQuintic``) with h = 1.3 dx, whose
+support (2.6 dx) holds about 85 neighbours in 3D, against about 195 for the
+quintic spline at h = 1.2 dx, the kernel of the 2D examples. The
+safeguard's range stays 0.75 dx (``repulsion`` = 0.75 / 1.3 of h). Per
+simulated second it runs 1.96 times faster than the quintic spline, and
+the cube entry of ``cube_water_entry_3d.py`` at the same resolution falls
+the same to 0.04 mm over its first 0.1 s (docs/stirred_tank.md).
+``--kernel QuinticSpline --hdx 1.2 --repulsion 0.625`` runs the quintic
+spline.
+
+Cost: D/dx = 4 (dx = 5 mm) has 74k particles and 31 contact sub-steps a
+step (docs/stirred_tank.md). ``--body-guard surface`` gives the spheres
 and the impeller the surface form of the no-penetration safeguard.
 
     python examples/stirred_tank_3d.py --tf 0.1            # a short check
@@ -58,6 +67,7 @@ BLADE = (0.14, 0.02)              # span, height
 HUB_HEIGHT = 0.02                 # centre of the blades above the floor
 BLOCK = (6, 3, 6)                 # spheres along x, y, z
 LACEY = (4, 3, 4)
+HDX = 1.3                         # h / dx of the Wendland C2 kernel
 
 
 class StirredTank3D(StirredTankApplication):
@@ -67,7 +77,7 @@ class StirredTank3D(StirredTankApplication):
     def add_user_options(self, group):
         group.add_argument('--d-dx', type=float, default=4.0, dest='d_dx',
                            help='Resolution D / dx.')
-        self.add_stirred_tank_options(group, speed=0.5)
+        self.add_stirred_tank_options(group, speed=0.5, hdx=HDX)
 
     def consume_user_options(self):
         o = self.options
@@ -85,6 +95,7 @@ class StirredTank3D(StirredTankApplication):
         return SPHDEMScheme(dim=3, fluids=['fluid'], walls=['wall'],
                             rigid_bodies=['spheres', 'impeller'], rho0=RHO0,
                             c0=1.0, h0=1.0, nu=NU, alpha=0.1,
+                            kernel='WendlandQuintic', repulsion=0.75 / HDX,
                             body_guard='proximity')
 
     def configure_scheme(self):

@@ -279,7 +279,7 @@ class StirredTankApplication(SPHDEMApplication):
     WALL = dict(E=69e9, nu=0.3, rho=2700.0)
     MU = 0.5
 
-    def add_stirred_tank_options(self, group, speed=1.0):
+    def add_stirred_tank_options(self, group, speed=1.0, hdx=1.2):
         group.add_argument('--speed', type=float, default=speed,
                            help='Paddle speed or blade tip speed [m/s].')
         group.add_argument('--density', type=float, default=1050.0,
@@ -287,7 +287,7 @@ class StirredTankApplication(SPHDEMApplication):
         group.add_argument('--densities', default=None,
                            help='Mixed population: densities of populations '
                            '0 and 1, e.g. 1050,2500.')
-        group.add_argument('--hdx', type=float, default=1.2,
+        group.add_argument('--hdx', type=float, default=hdx,
                            help='Smoothing length over particle spacing.')
         group.add_argument('--max-overlap', type=float,
                            default=self.MAX_OVERLAP, dest='max_overlap',
