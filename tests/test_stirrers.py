@@ -290,3 +290,26 @@ def test_stirred_tank_3d_surface_guard_gives_spheres_and_impeller_their_surface(
     assert ('BoundaryRepulsion', 'fluid', ('wall',)) in rows
     for body_name in ('spheres', 'impeller'):
         assert ('SurfaceRepulsionReaction', body_name, ('fluid',)) in rows
+
+
+@pytest.mark.slow
+def test_stirred_tank_3d_runs_wendland_c2_at_h_1_3_dx(tmp_path):
+    """The 3D tank's kernel: Wendland C2 at h = 1.3 dx (support 2.6 dx, so
+    three wall layers: the walls' outermost particles 2.5 dx outside the
+    fluid's box), with the no-penetration safeguard's range kept at the
+    0.75 dx of the quintic spline at h = 1.2 dx."""
+    from conftest import example_scene, load_example
+    module = load_example('stirred_tank_3d')
+    app = module.StirredTank3D()
+    arrays = example_scene(app, ['-q', '-d', str(tmp_path), '--tf', '0.001'])
+    dx = app.dx
+    assert app.scheme.kernel == 'WendlandQuintic'
+    assert app.scheme.get_kernel().radius_scale == 2.0
+    np.testing.assert_allclose(arrays['fluid'].h, 1.3 * dx)
+    wall = arrays['wall']
+    assert wall.x.min() == pytest.approx(-2.5 * dx)
+    assert wall.y.min() == pytest.approx(-2.5 * dx)
+    guards = [eq for stage in app.scheme.get_equations().groups
+              for group in stage for eq in group.equations
+              if type(eq).__name__ == 'BoundaryRepulsion']
+    assert guards and all(eq.r0 == pytest.approx(0.75 * dx) for eq in guards)
