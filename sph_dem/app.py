@@ -112,6 +112,8 @@ class SPHDEMApplication(Application):
             data = read_checkpoint(self.checkpoint_file)
             check_same_options(data['parameters'], self.parameters(),
                                self.RESUME_FREE_OPTIONS)
+            if 'scheme' in data:    # older checkpoints do not hold it
+                check_same_options(data['scheme'], self.scheme_settings())
             restore_checkpoint(data, self.solver, self.particles,
                                self.checkpointed())
             self.solver.integrator.resumed = True
@@ -152,6 +154,7 @@ class SPHDEMApplication(Application):
             write_checkpoint(self.checkpoint_file, solver, self.particles,
                              self.checkpointed(),
                              parameters=self.parameters(),
+                             scheme=self.scheme_settings(),
                              run_time_s=self.run_time(),
                              resumed_at=self.resumed_at)
             self._checkpoint_count = solver.count
@@ -214,7 +217,8 @@ class SPHDEMApplication(Application):
             write_results(self.output_dir, self.case, self.parameters(),
                           self._summary(), errors={}, curves={},
                           status='unstable', message=str(exc),
-                          code_version=self.code_version)
+                          code_version=self.code_version,
+                          scheme=self.scheme_settings())
             raise SystemExit('sph_dem: run stopped: %s Outputs so far are in '
                              '%s' % (exc, self.output_dir))
         self._write_info(self.info_filename, completed=True,
@@ -226,6 +230,17 @@ class SPHDEMApplication(Application):
         """The run's command-line options (the JSON-friendly ones)."""
         return {k: v for k, v in vars(self.options).items()
                 if isinstance(v, (int, float, str, bool, type(None)))}
+
+    # What the scheme runs with, whether from an option or the example's
+    # default (an option left out reads None in ``parameters``).
+    SCHEME_SETTINGS = ('kernel', 'h0', 'c0', 'nu', 'alpha', 'delta',
+                       'repulsion', 'body_guard')
+
+    def scheme_settings(self):
+        """The scheme's kernel, smoothing length, sound speed, viscosity,
+        diffusion and safeguard, as the run uses them."""
+        return {k: getattr(self.scheme, k) for k in self.SCHEME_SETTINGS
+                if hasattr(self.scheme, k)}
 
     def _summary(self):
         return run_summary(self.output_dir, self.info_filename, self.fname)
@@ -244,7 +259,8 @@ class SPHDEMApplication(Application):
                                                             version)
         return write_results(self.output_dir, self.case, self.parameters(),
                              self._summary(), errors, curves,
-                             code_version=version, **extra)
+                             code_version=version,
+                             scheme=self.scheme_settings(), **extra)
 
 
 class StirredTankApplication(SPHDEMApplication):

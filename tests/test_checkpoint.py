@@ -136,9 +136,22 @@ def test_stirred_tank_resumed_run_is_bit_identical(tmp_path):
     run('split', '--max-steps', '100')
     split_dir = str(tmp_path / 'split')
     assert os.path.exists(os.path.join(split_dir, 'checkpoint.pkl'))
-    # Options other than those it started with are refused, by name.
+    # Options other than those it started with are refused, by name, and
+    # so is a scheme other than the checkpoint's (here another kernel
+    # written into it), even where the options agree.
     with pytest.raises(ValueError, match='speed'):
         run('split', '--resume', '--speed', '2')
+    checkpoint = os.path.join(split_dir, 'checkpoint.pkl')
+    with open(checkpoint, 'rb') as f:
+        data = pickle.load(f)
+    assert data['scheme']['kernel'] == 'QuinticSpline'
+    with open(checkpoint, 'wb') as f:
+        pickle.dump(dict(data, scheme=dict(data['scheme'],
+                                           kernel='WendlandQuintic')), f)
+    with pytest.raises(ValueError, match="kernel='WendlandQuintic'"):
+        run('split', '--resume')
+    with open(checkpoint, 'wb') as f:
+        pickle.dump(data, f)
     resumed = run('split', '--resume')
     files = [output_files(a.output_dir, a.fname) for a in (straight, resumed)]
     assert [os.path.basename(f) for f in files[0]] == \
@@ -151,6 +164,9 @@ def test_stirred_tank_resumed_run_is_bit_identical(tmp_path):
             assert np.array_equal(end[0][array].get(p), end[1][array].get(p)
                                   ), (array, p)
     res = [read_results(a.output_dir) for a in (straight, resumed)]
+    assert res[1]['scheme'] == res[0]['scheme']
+    assert res[0]['scheme']['kernel'] == 'QuinticSpline'
+    assert res[0]['scheme']['h0'] == pytest.approx(1.2 * 0.11 / 5)
     assert res[1]['resumed_at'] == [pytest.approx(0.01)]
     assert res[0]['resumed_at'] == []
     for curve in ('mixing', 'stirrer'):
