@@ -3,15 +3,17 @@ spline, in the same script.
 
 Sets up ``examples/stirred_tank_3d.py`` (D/dx = 4) with each kernel and
 runs it for ``--steps`` steps from the start. The quintic spline at
-h = 1.2 dx (the kernel of the 2D examples, with the safeguard's range
-0.625 h = 0.75 dx) is the baseline; the example's default is Wendland C2 at
-h = 1.3 dx (range 0.75 / 1.3 h = 0.75 dx). The kernels differ in support
+h = 1.2 dx (the kernel of the 2D examples) is the baseline; the example's
+default is Wendland C2 at h = 1.3 dx; the safeguard's range is 0.75 dx with
+both. The kernels differ in support
 (3.6 dx against 2.6 dx: about 195 against 85 neighbours a fluid particle),
 in the wall layers that cover it (4 against 3) and in the time step, which
 is h-limited (CFL). Prints, for each, the particles, the step, the wall time
 a step and per simulated second, and the ratio of the latter to the
 baseline's. ``--repeat`` alternates the two that many times (the machine's
-load changes the times; the best of each is compared).
+load changes the times; the best of each is compared). The first steps have
+the impeller at rest (it starts at 0.3 s) and few contacts; a projection
+to a whole run from them assumes the step costs the same later.
 
     python benchmarks/stirred_tank_3d_kernels.py [--steps 30] [--repeat 1]
         [--openmp]
@@ -19,6 +21,7 @@ load changes the times; the best of each is compared).
 
 import argparse
 import os
+import shutil
 import tempfile
 import time
 
@@ -27,16 +30,15 @@ os.environ.setdefault('OMP_WAIT_POLICY', 'PASSIVE')
 from examples_loader import load_example  # noqa: E402
 
 KERNELS = (('quintic spline, h = 1.2 dx',
-            ['--kernel', 'QuinticSpline', '--hdx', '1.2',
-             '--repulsion', '0.625']),
+            ['--kernel', 'QuinticSpline', '--hdx', '1.2']),
            ('Wendland C2, h = 1.3 dx (default)', []))
 
 
 def time_steps(module, argv, steps):
     """Particles, dt and wall time of ``steps`` steps of a new scene."""
+    out = tempfile.mkdtemp(prefix='tank3d_kernel_')
     app = module.StirredTank3D()
-    app.setup(['-q', '-d', tempfile.mkdtemp(prefix='tank3d_kernel_'),
-               '--n-frames', '1'] + argv)
+    app.setup(['-q', '-d', out, '--n-frames', '1'] + argv)
     dt = app.solver.dt
     app.solver.tf = steps * dt
     app.start_records()
@@ -44,6 +46,7 @@ def time_steps(module, argv, steps):
     app.solve()
     wall = time.perf_counter() - start
     n = sum(pa.get_number_of_particles() for pa in app.particles)
+    shutil.rmtree(out, ignore_errors=True)
     return n, dt, wall / app.solver.count
 
 

@@ -28,12 +28,13 @@ change beyond 1 % or fluid inside the impeller.
 Kernel: Wendland C2 (PySPH's ``WendlandQuintic``) with h = 1.3 dx, whose
 support (2.6 dx) holds about 85 neighbours in 3D, against about 195 for the
 quintic spline at h = 1.2 dx, the kernel of the 2D examples. The
-safeguard's range stays 0.75 dx (``repulsion`` = 0.75 / 1.3 of h). Per
-simulated second it runs 1.96 times faster than the quintic spline, and
-the cube entry of ``cube_water_entry_3d.py`` at the same resolution falls
-the same to 0.04 mm over its first 0.1 s (docs/stirred_tank.md).
-``--kernel QuinticSpline --hdx 1.2 --repulsion 0.625`` runs the quintic
-spline.
+safeguard's range is 0.75 dx at any ``--hdx`` (``repulsion`` = 0.75 / hdx
+of h) unless ``--repulsion`` sets it. Per simulated second it runs 1.96
+times faster than the quintic spline, and the cube entry of
+``cube_water_entry_3d.py`` at the same resolution falls the same to
+0.04 mm over its first 0.1 s; the two were not compared once the impeller
+turns (docs/stirred_tank.md). ``--kernel QuinticSpline --hdx 1.2`` runs
+the quintic spline.
 
 Cost: D/dx = 4 (dx = 5 mm) has 74k particles and 31 contact sub-steps a
 step (docs/stirred_tank.md). ``--body-guard surface`` gives the spheres
@@ -87,6 +88,8 @@ class StirredTank3D(StirredTankApplication):
         v_max = max(o.speed, np.sqrt(G * DEPTH))
         self.scheme.configure(c0=10 * v_max, h0=o.hdx * self.dx, u_max=v_max,
                               gravity=(0.0, -G, 0.0))
+        if o.repulsion is None:     # the safeguard's range: 0.75 dx
+            self.scheme.configure(repulsion=0.75 / o.hdx)
 
     def create_scheme(self):
         # As in the 2D study, the safeguard acts by proximity at the
@@ -95,7 +98,7 @@ class StirredTank3D(StirredTankApplication):
         return SPHDEMScheme(dim=3, fluids=['fluid'], walls=['wall'],
                             rigid_bodies=['spheres', 'impeller'], rho0=RHO0,
                             c0=1.0, h0=1.0, nu=NU, alpha=0.1,
-                            kernel='WendlandQuintic', repulsion=0.75 / HDX,
+                            kernel='WendlandQuintic',
                             body_guard='proximity')
 
     def configure_scheme(self):

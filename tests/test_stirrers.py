@@ -113,8 +113,10 @@ def test_impeller_blades_pass_above_a_disk_lying_on_the_floor():
     0.11 m on the D/dx = 5 lattice, crossed about the shaft at 0.671 m)
     sweep a circle of radius 0.4543 m, down to 0.2167 m above the floor. A
     disk lying on the floor reaches 2 R + 2 dx = 0.154 m with its contact
-    gaps to the floor and to the blade, so the tips pass 0.063 m above it.
-    With the shaft at 5 D they swept down to 0.097 m and squeezed it."""
+    gaps to the floor and to the blade, so the tips pass 0.063 m beyond
+    that (0.085 m above the disk's top). With the shaft at 5 D they swept
+    down to 0.107 m and squeezed it. A disk resting on another is still
+    within their reach."""
     from types import SimpleNamespace
 
     from conftest import load_example
@@ -248,7 +250,7 @@ def test_stirred_tank_surface_guard_gives_disks_and_paddle_their_surface(
 
 
 @pytest.mark.slow
-def test_stirred_tank_3d_surface_guard_gives_spheres_and_impeller_their_surface(
+def test_stirred_tank_3d_surface_guard_gives_spheres_and_impeller_a_surface(
         tmp_path):
     """``stirred_tank_3d.py --body-guard surface``: the outer members of
     each sphere carry the distance to their own sphere, R - |r|, and its
@@ -293,23 +295,31 @@ def test_stirred_tank_3d_surface_guard_gives_spheres_and_impeller_their_surface(
 
 
 @pytest.mark.slow
-def test_stirred_tank_3d_runs_wendland_c2_at_h_1_3_dx(tmp_path):
+def test_stirred_tank_3d_scene_has_wendland_c2_at_h_1_3_dx(tmp_path):
     """The 3D tank's kernel: Wendland C2 at h = 1.3 dx (support 2.6 dx, so
     three wall layers: the walls' outermost particles 2.5 dx outside the
-    fluid's box), with the no-penetration safeguard's range kept at the
-    0.75 dx of the quintic spline at h = 1.2 dx."""
+    fluid's box), with the no-penetration safeguard's range at the 0.75 dx
+    of the quintic spline at h = 1.2 dx, at the walls and at the bodies,
+    and still 0.75 dx at another ``--hdx``."""
     from conftest import example_scene, load_example
     module = load_example('stirred_tank_3d')
-    app = module.StirredTank3D()
-    arrays = example_scene(app, ['-q', '-d', str(tmp_path), '--tf', '0.001'])
-    dx = app.dx
-    assert app.scheme.kernel == 'WendlandQuintic'
-    assert app.scheme.get_kernel().radius_scale == 2.0
-    np.testing.assert_allclose(arrays['fluid'].h, 1.3 * dx)
-    wall = arrays['wall']
-    assert wall.x.min() == pytest.approx(-2.5 * dx)
-    assert wall.y.min() == pytest.approx(-2.5 * dx)
-    guards = [eq for stage in app.scheme.get_equations().groups
-              for group in stage for eq in group.equations
-              if type(eq).__name__ == 'BoundaryRepulsion']
-    assert guards and all(eq.r0 == pytest.approx(0.75 * dx) for eq in guards)
+    for hdx, layers in ((None, 3), (1.5, 3)):
+        app = module.StirredTank3D()
+        arrays = example_scene(app, ['-q', '-d', str(tmp_path), '--tf',
+                                     '0.001'] + (['--hdx', str(hdx)]
+                                                 if hdx else []))
+        dx = app.dx
+        assert app.scheme.kernel == 'WendlandQuintic'
+        assert app.scheme.get_kernel().radius_scale == 2.0
+        np.testing.assert_allclose(arrays['fluid'].h, (hdx or 1.3) * dx)
+        wall = arrays['wall']
+        assert wall.x.min() == pytest.approx(-(layers - 0.5) * dx)
+        assert wall.y.min() == pytest.approx(-(layers - 0.5) * dx)
+        guards = [(eq.sources, eq.r0)
+                  for stage in app.scheme.get_equations().groups
+                  for group in stage for eq in group.equations
+                  if hasattr(eq, 'r0')]
+        assert set().union(*(src for src, _ in guards)) == {
+            'wall', 'spheres', 'impeller', 'fluid'}
+        for _, r0 in guards:
+            assert r0 == pytest.approx(0.75 * dx)
