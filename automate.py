@@ -265,8 +265,9 @@ class HydrostaticErrorVsRunTime(HydrostaticSweep):
             rows.append(['%d' % round(1 / dxs[-1]), res['n_particles'],
                          res['n_steps'], '%.1f' % res['run_time_s']] +
                         ['%.3f' % (100 * res['errors'][n]) for n in names])
-        plot_error_vs_time(self.output_path('hydrostatic_error_vs_runtime.png'),
-                           times, errs, ['H/dx=%d' % round(1 / d) for d in dxs])
+        plot_error_vs_time(
+            self.output_path('hydrostatic_error_vs_runtime.png'), times,
+            errs, ['H/dx=%d' % round(1 / d) for d in dxs])
         rows.append(['order', '', '', ''] +
                     ['%.2f' % convergence_order(dxs, errs[n]) for n in names])
         write_table(self.output_path('table.md'),
@@ -731,8 +732,9 @@ class StirredTankStudy(PySPHProblem):
                     # The paddle's strokes drive jets up the end walls that
                     # overtop them at 5 m/s, and at 3 m/s too (the mixed
                     # population at 7.2 s): its tank is closed at the wall
-                    # top. The impeller's surface stays below 2.1 m of the
-                    # 4.95 m walls (3 m/s). At 5 m/s the jets reach 15 m/s,
+                    # top. The impeller's surface stayed below 2.1 m of the
+                    # 4.95 m walls (3 m/s, with its shaft at 5 D; not yet
+                    # measured at 6 D). At 5 m/s the jets reach 15 m/s,
                     # so the sound speed is doubled (docs/stirred_tank.md).
                     lid = dict(lid=None) if stirrer == 'paddle' else {}
                     c0 = dict(c0=100) if v >= 5 else {}

@@ -32,18 +32,20 @@ Outputs: PySPH files; ``results.json`` with the time series of the mixing
 metrics (:mod:`sph_dem.mixing`: Lacey index of the two populations,
 spreads, centre height, suspended fraction,
 segregation; the Lacey grid is 10 x 8 cells over the tank up to twice the
-height of the interface between the populations at the start), the stirrer's force, torque and power, and the stability
-checks (largest contact overlap / R, fluid volume from density against the
-start, fluid mass); snapshots; ``mixing.gif``.
+height of the interface between the populations at the start), the
+stirrer's force, torque and power, and the stability checks (largest
+contact overlap / R, fluid volume from density against the start, fluid
+mass); snapshots; ``mixing.gif``.
 
 The tank is open at the top unless ``--lid`` closes it there: at 5 m/s
 the flip-through jets on the end walls reach 13-16 m/s and overtop walls
 of three depths (1.9 s), which ends an open-tank run.
 
 The run stops, keeping its outputs, on a NaN, a particle leaving the tank
-(in an open tank, splash may rise above the walls and fall back), an overlap beyond
-``--max-overlap`` (1 % of R), a fluid volume change beyond 1 % or fluid
-inside the stirrer (:class:`sph_dem.app.StirredTankApplication`).
+(in an open tank, splash may rise above the walls and fall back), an
+overlap beyond ``--max-overlap`` (1 % of R), a fluid volume change beyond
+1 % or fluid inside the stirrer (:class:`sph_dem.app.
+StirredTankApplication`).
 Measured cases, cost and the fixes that made them run: docs/stirred_tank.md.
 
     python examples/stirred_tank_mixing.py --tf 2        # small case
@@ -73,10 +75,12 @@ WALL_HEIGHT = 3 * DEPTH
 COLUMNS = (9 * D, 15 * D, 21 * D)
 PADDLE = (D, 0.75)
 BLADE = (0.9, D)
-# The impeller's shaft height. Its blade tips sweep down to 0.22 m, above a
-# disk lying on the floor with its contact gaps (2 R + 2 dx = 0.154 m). With
-# the shaft at 5 D they swept down to 0.097 m and pressed such disks into the
-# floor (docs/stirred_tank.md, the impeller at 3 m/s).
+# The impeller's shaft height. Its blade corners sweep down to 0.217 m,
+# 0.063 m above a disk lying on the floor with its contact gaps (2 R + 2 dx
+# = 0.154 m). With the shaft at 5 D they swept down to 0.107 m and pressed
+# such disks into the floor (docs/stirred_tank.md, the impeller at 3 m/s). A
+# disk resting on another (2 D + 3 dx = 0.286 m) is still within their
+# reach; there only the overlap check guards the contact.
 SHAFT_HEIGHT = 6 * D
 # Lacey cells: 10 across the tank and 8 up to twice the height of the
 # interface between the two populations at the start, so that the start reads

@@ -242,8 +242,8 @@ class SPHDEMScheme(Scheme):
         require_non_negative('delta', self.delta, 'Use 0 to switch the '
                              'density diffusion off, 0.1 is usual.')
         require_non_negative('repulsion', self.repulsion, 'Use 0 to switch '
-                             'the no-penetration safeguard off, 0.625 is '
-                             'the default.')
+                             'the no-penetration safeguard off; 0.625 (a '
+                             'range of 0.75 dx at h = 1.2 dx) is usual.')
         require_choice('kernel', self.kernel, KERNELS)
         require_choice('body_guard', self.body_guard, BODY_GUARDS)
         if len(self.gravity) != 3:
@@ -338,10 +338,10 @@ class SPHDEMScheme(Scheme):
                     for E, r, mm in pairs) / rad
         if worst > c.max_overlap:
             raise ValueError(
-                'contact: at v_max = %g m/s spheres of E = %g Pa would overlap '
-                'by %.0f %% of their radius, beyond the small-overlap range '
-                'of the Hertz law (max_overlap = %g). Use stiffer spheres or '
-                'a smaller v_max.' % (c.v_max, soft.E, 100 * worst,
+                'contact: at v_max = %g m/s spheres of E = %g Pa would '
+                'overlap by %.0f %% of their radius, beyond the '
+                'small-overlap range of the Hertz law (max_overlap = %g). '
+                'Use stiffer spheres or a smaller v_max.' % (c.v_max, soft.E, 100 * worst,
                                       c.max_overlap))
 
     def get_kernel(self):

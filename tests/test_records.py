@@ -134,23 +134,35 @@ def test_results_name_the_code_that_made_them(tmp_path):
 
 
 def test_impeller_records_from_before_the_raised_shaft_are_not_used(
-        tmp_path):
+        tmp_path, monkeypatch):
     """The study's impeller cases take results only from code with the
-    shaft at 6 D (``impeller_since``), the paddle cases from the older
-    ``since``: of the committed records at 3 m/s, density 1050, the
-    impeller's (shaft at 5 D) is outdated and the paddle's counts."""
+    shaft at 6 D (``impeller_since``, ab0f119), the paddle cases from the
+    older ``since``: a record made by 2e59f8a (shaft at 5 D, after
+    ``since``) is outdated for the impeller and counts for the paddle, and
+    one made by ab0f119 counts for both."""
     sys.path.insert(0, ROOT)
     import automate
+    monkeypatch.setattr(automate, 'RECORD_DIR', str(tmp_path / 'records'))
 
     class Case:     # a case that has not run here: its record is read
         def input_path(self, *args):
-            return str(tmp_path.joinpath(*args))
+            return str(tmp_path.joinpath('runs', *args))
 
     study = automate.StirredTankStudy(str(tmp_path), str(tmp_path / 'fig'))
     runs = dict(study._runs())
-    sources = {name: automate.record_or_results(
-        study.get_name(), name, Case(), opts=runs[name],
-        since=study.since_for(runs[name]))[1]
-        for name in ('impeller_rho_1050_v3', 'paddle_rho_1050_v3')}
-    assert sources == {'impeller_rho_1050_v3': 'outdated record',
-                       'paddle_rho_1050_v3': 'record'}
+    folder = tmp_path / 'records' / study.get_name()
+    folder.mkdir(parents=True)
+
+    def source(name, version):
+        (folder / (name + '.json')).write_text(json.dumps(
+            {'status': 'completed', 'curves': {}, 'code_version': version,
+             'parameters': dict(runs[name], lid=True if 'paddle' in name
+                                else False)}))
+        return automate.record_or_results(
+            study.get_name(), name, Case(), opts=runs[name],
+            since=study.since_for(runs[name]))[1]
+
+    assert source('impeller_rho_1050_v3', '2e59f8a') == 'outdated record'
+    assert source('paddle_rho_1050_v3', '2e59f8a') == 'record'
+    assert source('impeller_rho_1050_v3', 'ab0f119') == 'record'
+    assert source('paddle_rho_1050_v3', 'ab0f119') == 'record'
