@@ -44,8 +44,8 @@ of three depths (1.9 s), which ends an open-tank run.
 The run stops, keeping its outputs, on a NaN, a particle leaving the tank
 (in an open tank, splash may rise above the walls and fall back), an
 overlap beyond ``--max-overlap`` (1 % of R), a fluid volume change beyond
-1 % or fluid inside the stirrer (:class:`sph_dem.app.
-StirredTankApplication`).
+1 % or fluid inside the stirrer
+(:class:`sph_dem.app.StirredTankApplication`).
 Measured cases, cost and the fixes that made them run: docs/stirred_tank.md.
 
     python examples/stirred_tank_mixing.py --tf 2        # small case
