@@ -69,6 +69,7 @@ HUB_HEIGHT = 0.02                 # centre of the blades above the floor
 BLOCK = (6, 3, 6)                 # spheres along x, y, z
 LACEY = (4, 3, 4)
 HDX = 1.3                         # h / dx of the Wendland C2 kernel
+GUARD_RANGE = 0.75                # the safeguard's range / dx
 
 
 class StirredTank3D(StirredTankApplication):
@@ -88,8 +89,8 @@ class StirredTank3D(StirredTankApplication):
         v_max = max(o.speed, np.sqrt(G * DEPTH))
         self.scheme.configure(c0=10 * v_max, h0=o.hdx * self.dx, u_max=v_max,
                               gravity=(0.0, -G, 0.0))
-        if o.repulsion is None:     # the safeguard's range: 0.75 dx
-            self.scheme.configure(repulsion=0.75 / o.hdx)
+        if o.repulsion is None:
+            self.scheme.configure(repulsion=GUARD_RANGE / o.hdx)
 
     def create_scheme(self):
         # As in the 2D study, the safeguard acts by proximity at the
@@ -153,10 +154,10 @@ class StirredTank3D(StirredTankApplication):
         # The spheres' lattices go through their centres, not the fluid's:
         # fluid points just outside a sphere can lie a fraction of a spacing
         # from its outer dummy particles, where the no-penetration safeguard
-        # would throw them off. Leave out fluid nearer than 0.75 dx.
+        # would throw them off. Leave out fluid within its range.
         near, _ = cKDTree(np.c_[tuple(np.concatenate(c) for c in coords)]
                           ).query(np.c_[fluid.x, fluid.y, fluid.z])
-        fluid.remove_particles(np.nonzero(near < 0.75 * dx)[0])
+        fluid.remove_particles(np.nonzero(near < GUARD_RANGE * dx)[0])
         span = 0.5 * BLADE[0] + dx
         lo = np.array([0.5 * LX - span, 0.0, 0.5 * LZ - span])
         hi = np.array([0.5 * LX + span, 2 * HUB_HEIGHT, 0.5 * LZ + span])

@@ -341,8 +341,8 @@ class SPHDEMScheme(Scheme):
                 'contact: at v_max = %g m/s spheres of E = %g Pa would '
                 'overlap by %.0f %% of their radius, beyond the '
                 'small-overlap range of the Hertz law (max_overlap = %g). '
-                'Use stiffer spheres or a smaller v_max.' % (c.v_max, soft.E, 100 * worst,
-                                      c.max_overlap))
+                'Use stiffer spheres or a smaller v_max.'
+                % (c.v_max, soft.E, 100 * worst, c.max_overlap))
 
     def get_kernel(self):
         return getattr(kernels, self.kernel)(dim=self.dim)

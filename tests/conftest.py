@@ -8,11 +8,16 @@ os.environ.setdefault('OMP_WAIT_POLICY', 'PASSIVE')
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
+def scheme_equations(scheme):
+    """Every equation of a scheme, stage by stage and group by group."""
+    return [eq for stage in scheme.get_equations().groups
+            for group in stage for eq in group.equations]
+
+
 def equation_rows(scheme):
     """(equation class, dest, sources) of every equation of a scheme."""
     return [(type(eq).__name__, eq.dest, tuple(eq.sources or ()))
-            for stage in scheme.get_equations().groups for group in stage
-            for eq in group.equations]
+            for eq in scheme_equations(scheme)]
 
 
 def load_example(name):

@@ -301,7 +301,7 @@ def test_stirred_tank_3d_scene_has_wendland_c2_at_h_1_3_dx(tmp_path):
     fluid's box), with the no-penetration safeguard's range at the 0.75 dx
     of the quintic spline at h = 1.2 dx, at the walls and at the bodies,
     and still 0.75 dx at another ``--hdx``."""
-    from conftest import example_scene, load_example
+    from conftest import example_scene, load_example, scheme_equations
     module = load_example('stirred_tank_3d')
     for hdx, layers in ((None, 3), (1.5, 3)):
         app = module.StirredTank3D()
@@ -315,9 +315,7 @@ def test_stirred_tank_3d_scene_has_wendland_c2_at_h_1_3_dx(tmp_path):
         wall = arrays['wall']
         assert wall.x.min() == pytest.approx(-(layers - 0.5) * dx)
         assert wall.y.min() == pytest.approx(-(layers - 0.5) * dx)
-        guards = [(eq.sources, eq.r0)
-                  for stage in app.scheme.get_equations().groups
-                  for group in stage for eq in group.equations
+        guards = [(eq.sources, eq.r0) for eq in scheme_equations(app.scheme)
                   if hasattr(eq, 'r0')]
         assert set().union(*(src for src, _ in guards)) == {
             'wall', 'spheres', 'impeller', 'fluid'}
