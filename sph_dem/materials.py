@@ -54,7 +54,7 @@ def hertz_contact_time(E_star, R_star, m_star, v):
 
 
 def hertz_max_overlap(E_star, R_star, m_star, v):
-    return (15 * m_star * v ** 2 / (16 * E_star * sqrt(R_star))) ** 0.4
+    return (15 * m_star * v ** 2 / (16 * E_star * R_star ** 0.5)) ** 0.4
 
 
 # ----------------------------------------------------------------------------

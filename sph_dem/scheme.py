@@ -324,22 +324,31 @@ class SPHDEMScheme(Scheme):
 
     def check_overlap_range(self, pa):
         """Refuse spheres so soft, dense or fast that the elastic Hertz
-        overlap at ``v_max`` exceeds ``max_overlap`` of their radius."""
+        overlap at ``v_max`` exceeds ``max_overlap`` of the smaller radius,
+        for any pair of the spheres' (radius, mass) kinds and for each kind
+        against a plane wall, all of the softest material.
+
+        Every pair is checked because the ratio depends on size: a
+        unit-depth disk's mass grows as R^2, so in 2D the overlap ratio goes
+        as R^-0.4 and small disks overlap most; in 3D it does not depend on
+        size, but a small sphere struck by one ten times larger overlaps
+        17 % more than two small ones."""
         c = self.contact
         soft = Material(pa.E.min(), pa.poisson[np.argmin(pa.E)])
-        rad = pa.rad.max()
-        # Mass of the densest material at the largest radius; the overlap
-        # ratio grows with density and does not depend on size.
-        m = np.max(pa.m * (rad / pa.rad) ** self.dim)
-        pairs = [(effective_modulus(soft, soft), 0.5 * rad, 0.5 * m)]
+        rad, m = np.unique(np.column_stack([pa.rad, pa.m]), axis=0).T
+        r_i, r_j = rad[:, None], rad[None, :]
+        m_i, m_j = m[:, None], m[None, :]
+        worst = np.max(hertz_max_overlap(
+            effective_modulus(soft, soft), r_i * r_j / (r_i + r_j),
+            m_i * m_j / (m_i + m_j), c.v_max) / np.minimum(r_i, r_j))
         if c.planes:
-            pairs.append((effective_modulus(soft, c.wall_material), rad, m))
-        worst = max(hertz_max_overlap(E, r, mm, c.v_max)
-                    for E, r, mm in pairs) / rad
+            worst = max(worst, np.max(hertz_max_overlap(
+                effective_modulus(soft, c.wall_material), rad, m,
+                c.v_max) / rad))
         if worst > c.max_overlap:
             raise ValueError(
                 'contact: at v_max = %g m/s spheres of E = %g Pa would '
-                'overlap by %.0f %% of their radius, beyond the '
+                'overlap by %.0f %% of the smaller radius, beyond the '
                 'small-overlap range of the Hertz law (max_overlap = %g). '
                 'Use stiffer spheres or a smaller v_max.'
                 % (c.v_max, soft.E, 100 * worst, c.max_overlap))

@@ -304,6 +304,39 @@ def test_stability_subset(run_example, args):
     assert res['errors']['restitution_rel'] < 0.02
 
 
+def test_overlap_range_is_checked_at_the_smaller_of_two_disk_sizes():
+    """A unit-depth disk's mass goes as R^2, so in 2D the Hertz overlap
+    ratio goes as R^-0.4: the small disks decide. Disks of radius 1 and
+    4 mm, E = 3e10 Pa, 5 m/s: a small disk struck by a large one overlaps
+    (15 m* v^2 / (16 E* sqrt(R*)))^0.4 / R_small = 16.9 %, two small ones
+    14.4 %, two large ones 8.3 %."""
+    glass = Material(E=3e10, nu=0.3, rho=2500.0)
+    e_star = glass.E / (2 * (1 - glass.nu ** 2))
+    r, big = 1e-3, 4e-3
+    m, m_big = 2500.0 * np.pi * r ** 2, 2500.0 * np.pi * big ** 2
+
+    def ratio(r1, m1, r2, m2, radius):
+        r_star, m_star = r1 * r2 / (r1 + r2), m1 * m2 / (m1 + m2)
+        return (15 * m_star * 25.0 / (16 * e_star * r_star ** 0.5)) ** 0.4 \
+            / radius
+    assert ratio(big, m_big, big, m_big, big) == pytest.approx(0.0828,
+                                                               abs=1e-4)
+    assert ratio(r, m, r, m, r) == pytest.approx(0.1442, abs=1e-4)
+    expected = ratio(r, m, big, m_big, r)
+    assert expected == pytest.approx(0.1691, abs=1e-4)
+
+    scheme = SPHDEMScheme(dim=2, spheres=['disks'],
+                          contact=ContactModel(v_max=5.0))
+    large_only = sphere_array('disks', [np.zeros(2), np.array([0.0, 0.01])],
+                              np.array([big, big]), glass, 2)
+    scheme.check_overlap_range(large_only)
+    mixed = sphere_array('disks', [np.zeros(2), np.array([0.0, 0.01])],
+                         np.array([r, big]), glass, 2)
+    with pytest.raises(ValueError, match='overlap by %.0f %% of the smaller'
+                       % (100 * expected)):
+        scheme.check_overlap_range(mixed)
+
+
 def test_soft_fast_impact_is_refused_before_running():
     stability = load_example('dem_stability')
     why = stability.refused_at_input(1e6, 50.0)
