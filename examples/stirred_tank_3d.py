@@ -154,10 +154,12 @@ class StirredTank3D(StirredTankApplication):
         # The spheres' lattices go through their centres, not the fluid's:
         # fluid points just outside a sphere can lie a fraction of a spacing
         # from its outer dummy particles, where the no-penetration safeguard
-        # would throw them off. Leave out fluid within its range.
+        # would throw them off. Leave out fluid within its range (by
+        # default GUARD_RANGE spacings; --repulsion sets it).
         near, _ = cKDTree(np.c_[tuple(np.concatenate(c) for c in coords)]
                           ).query(np.c_[fluid.x, fluid.y, fluid.z])
-        fluid.remove_particles(np.nonzero(near < GUARD_RANGE * dx)[0])
+        guard = self.scheme.repulsion * self.scheme.h0
+        fluid.remove_particles(np.nonzero(near < guard)[0])
         span = 0.5 * BLADE[0] + dx
         lo = np.array([0.5 * LX - span, 0.0, 0.5 * LZ - span])
         hi = np.array([0.5 * LX + span, 2 * HUB_HEIGHT, 0.5 * LZ + span])

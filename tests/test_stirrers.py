@@ -300,14 +300,20 @@ def test_stirred_tank_3d_scene_has_wendland_c2_at_h_1_3_dx(tmp_path):
     three wall layers: the walls' outermost particles 2.5 dx outside the
     fluid's box), with the no-penetration safeguard's range at the 0.75 dx
     of the quintic spline at h = 1.2 dx, at the walls and at the bodies,
-    and still 0.75 dx at another ``--hdx``."""
+    and still 0.75 dx at another ``--hdx``. No fluid starts within that
+    range of a sphere's dummy particles, also when ``--repulsion`` sets
+    it (0.8 h = 1.04 dx)."""
+    from scipy.spatial import cKDTree
     from conftest import example_scene, load_example, scheme_equations
     module = load_example('stirred_tank_3d')
-    for hdx, layers in ((None, 3), (1.5, 3)):
+    for hdx, repulsion, layers, r0_dx in ((None, None, 3, 0.75),
+                                          (1.5, None, 3, 0.75),
+                                          (None, 0.8, 3, 1.04)):
         app = module.StirredTank3D()
-        arrays = example_scene(app, ['-q', '-d', str(tmp_path), '--tf',
-                                     '0.001'] + (['--hdx', str(hdx)]
-                                                 if hdx else []))
+        arrays = example_scene(
+            app, ['-q', '-d', str(tmp_path), '--tf', '0.001']
+            + (['--hdx', str(hdx)] if hdx else [])
+            + (['--repulsion', str(repulsion)] if repulsion else []))
         dx = app.dx
         assert app.scheme.kernel == 'WendlandQuintic'
         assert app.scheme.get_kernel().radius_scale == 2.0
@@ -320,4 +326,8 @@ def test_stirred_tank_3d_scene_has_wendland_c2_at_h_1_3_dx(tmp_path):
         assert set().union(*(src for src, _ in guards)) == {
             'wall', 'spheres', 'impeller', 'fluid'}
         for _, r0 in guards:
-            assert r0 == pytest.approx(0.75 * dx)
+            assert r0 == pytest.approx(r0_dx * dx)
+        fluid, spheres = arrays['fluid'], arrays['spheres']
+        near, _ = cKDTree(np.c_[spheres.x, spheres.y, spheres.z]).query(
+            np.c_[fluid.x, fluid.y, fluid.z])
+        assert near.min() >= r0_dx * dx
