@@ -98,7 +98,7 @@ class SlidingSphere(SPHDEMApplication):
         self.read_info(info_fname)
         o = self.options
         h = dict(np.load(path))
-        v_th, w_th, v_roll, t_roll = rolling_theory(h['t'], o.v0, o.mu, o.dim)
+        v_th, w_th, v_roll, _ = rolling_theory(h['t'], o.v0, o.mu, o.dim)
         errors = {
             'final_speed_rel': abs(h['u'][-1] / v_roll - 1),
             'rolling_mismatch_rel': abs(h['u'][-1] + h['wz'][-1] * R) / o.v0,

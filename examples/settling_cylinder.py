@@ -12,8 +12,9 @@ fluid this is the same problem, and it lets the sound speed follow the
 flow speed (10 x 0.06 m/s) instead of sqrt(g H).
 
 Compared with the FEM velocity of Glowinski et al. (2001): the terminal
-velocity (mean over 0.3-0.5 s, required within 5 %) and the RMS of the
-velocity over the run, relative to the FEM terminal velocity.
+velocity (the mean over 0.3-0.5 s, against the FEM curve's mean over
+0.3-0.6 s; the target is 5 %) and the RMS of the velocity over the run,
+relative to the FEM terminal velocity.
 
     python examples/settling_cylinder.py                  # D/dx = 10, 0.5 s
     python examples/settling_cylinder.py --d-dx 16 --tf 0.7

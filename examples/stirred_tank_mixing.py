@@ -62,7 +62,6 @@ from sph_dem.geometry import (add_surface_layer, ball, box_union,
                               solid_body, still_water_tank, surface_normals,
                               union)
 from sph_dem.mixing import mixing_series
-from sph_dem.rigid_body import MassProperties
 from sph_dem.scheme import PlaneWall, SPHDEMScheme
 from sph_dem.stirrers import PaddleMotion, RotatingImpeller
 from sph_dem.validation import Watchdog, require_choice, require_positive
@@ -199,7 +198,7 @@ class StirredTankMixing(StirredTankApplication):
         layers = wall_layers(self.scheme.get_kernel(), o.hdx)
         centres, pop = self.disk_centres()
         radius = np.where(pop == 0, *self.radii())
-        stir_inside, stir_c, motion, boxes = self.stirrer_shape()
+        stir_inside, _, motion, boxes = self.stirrer_shape()
 
         in_disks = [ball(c, r) for c, r in zip(centres, radius)]
         fluid, wall = still_water_tank(dx, WIDTH, DEPTH, WALL_HEIGHT, o.hdx,
@@ -227,8 +226,7 @@ class StirredTankMixing(StirredTankApplication):
             add_surface_layer(stirrer, stir_inside, st_xy, dx)
         self.scheme.setup_properties([fluid, wall, disks, stirrer])
         stirrer_bodies = self.scheme.make_rigid_bodies(
-            stirrer, name='stirrer_body', mass_properties=[MassProperties(
-                st_mass.mass, st_mass.centre, st_mass.inertia)])
+            stirrer, name='stirrer_body', mass_properties=[st_mass])
         stirrer_bodies.prescribe(0, motion)
         obstacle = Obstacle(stirrer_bodies, surface_normals(
             stir_inside, st_xy, dx), self.wall_material(), 0.5 * dx)

@@ -60,8 +60,8 @@ class Obstacle:
     prescribed motion) for disk and sphere bodies to touch.
 
     ``normals`` are the members' outward normals in their initial placement
-    (:func:`sph_dem.geometry.surface_normals`; zero inside: they pick the
-    outer members), ``material`` the obstacle's, ``point_radius`` half the
+    (:func:`sph_dem.geometry.surface_normals`); the non-zero ones pick the
+    outer members, whose cells the spheres touch. ``material`` the obstacle's, ``point_radius`` half the
     member spacing. The solid is the union of the members' lattice cells
     (squares or cubes of side ``2 point_radius``, turning with the body); a
     sphere touches the nearest point of the nearest outer cell, so a flat
@@ -78,7 +78,6 @@ class Obstacle:
         outer = np.linalg.norm(normals, axis=1) > 0.0
         self.bodies = bodies
         self.index = np.nonzero(outer)[0]
-        self.normals = np.asarray(normals, float)[outer]
         self.material = material
         self.point_radius = point_radius
         self.force = np.zeros((bodies.n, 3))
@@ -101,13 +100,11 @@ class Obstacle:
         return best
 
     def surface(self):
-        """Positions, outward normals, velocities and body numbers of the
-        outer members now."""
-        b, pa, k = self.bodies, self.bodies.members, self.index
-        bid = b.bid[k]
-        n = np.einsum('nij,nj->ni', b.R[bid], self.normals)
-        return (np.c_[pa.x, pa.y, pa.z][k], n, np.c_[pa.u, pa.v, pa.w][k],
-                bid)
+        """Positions, velocities and body numbers of the outer members
+        now."""
+        pa, k = self.bodies.members, self.index
+        return (np.c_[pa.x, pa.y, pa.z][k], np.c_[pa.u, pa.v, pa.w][k],
+                self.bodies.bid[k])
 
 
 class BodyContact:
@@ -333,7 +330,7 @@ class BodyContact:
         mat, other = self.material, obstacle.material
         e_star = effective_modulus(mat.E, mat.nu, other.E, other.nu)
         g_star = effective_shear_modulus(mat.E, mat.nu, other.E, other.nu)
-        xs, _, vs, owner = obstacle.surface()
+        xs, vs, owner = obstacle.surface()
         obstacle.force[:] = 0.0
         obstacle.torque[:] = 0.0
         half = obstacle.point_radius

@@ -391,7 +391,6 @@ def add_surface_layer(members, inside, coords, dx):
     apart need their own: a search from one body's member must not end
     inside its neighbour.
     """
-    dim = len(coords)
     pts = np.c_[tuple(coords)]
     normals = np.zeros((3, len(pts), 3))
     depth = np.zeros(len(pts))

@@ -13,8 +13,9 @@ body-frame offsets :math:`\bar{\mathbf{r}}`:
     \boldsymbol{\omega} = \mathbf{R}\mathbf{I}_b^{-1}\mathbf{R}^T\mathbf{L}
     \quad \text{(eqs. 27-28)}
 
-Force and torque are summed from the members' ``fx, fy, fz`` (contacts,
-fluid, weight) with ``numpy.bincount`` over ``body_id``: the cost grows with
+Force and torque are summed from the members' ``fx, fy, fz`` (the fluid's
+force; gravity and the body contacts are added per body) with
+``numpy.bincount`` over ``body_id``: the cost grows with
 the number of particles, not bodies times particles. Inertia comes from the
 sampled members, :math:`\mathbf{I} = \sum_m m_m (|\mathbf{r}|^2\mathbf{1} -
 \mathbf{r}\mathbf{r}^T)` (eq. 19), unless given (analytic for spheres and
@@ -103,7 +104,7 @@ class RigidBodies:
     members : ParticleArray
         Member particles, with an integer ``body_id`` property (0..n-1),
         masses ``m``, positions, and velocities (the initial body velocity
-        and spin are fitted to them).
+        is their mass-weighted mean; the spin comes from ``omega``).
     name : str
         Name of the PySPH array that mirrors the body records.
     inertia : sequence of (3, 3) arrays, optional
@@ -117,7 +118,8 @@ class RigidBodies:
         the dummy particles of an immersed body (their ``m`` is the fluid
         mass of the SPH sums, not a share of the body's mass).
     gravity : 3 floats
-        Acceleration of gravity; the weight is added to the members' forces.
+        Acceleration of gravity; each body's weight is added to the sum of
+        its members' forces.
     contact : :class:`sph_dem.body_contact.BodyContact`, optional
         Contact of the bodies with each other and with plane walls.
 

@@ -1,7 +1,7 @@
 r"""Adami et al. (2012) generalised wall boundary condition (paper eqs. 13-15).
 
-Walls (and, later, immersed bodies) are layers of ghost particles that fill
-the kernel support behind the fluid. Each step their velocity and pressure
+Walls and immersed bodies (:mod:`sph_dem.coupling`) are layers of ghost
+particles that fill the kernel support behind the fluid. Each step their velocity and pressure
 are extrapolated from the neighbouring fluid, so that the fluid sees no-slip
 and no-penetration at a wall that may move and accelerate.
 
