@@ -109,10 +109,10 @@ class Bed(SPHDEMApplication):
         lo, hi = self.box
         wall = max(np.max(R - (xyz - np.array(lo))), np.max(R - (np.array(hi)
                                                                 - xyz)))
-        speed2 = pa.u ** 2 + pa.v ** 2 + pa.w ** 2
+        speed2 = (pa.u ** 2 + pa.v ** 2 + pa.w ** 2)[real]
         h = self.history
         h['t'].append(self.state_time(solver))
-        h['kinetic_energy'].append(float(np.sum(0.5 * pa.m * speed2)))
+        h['kinetic_energy'].append(float(np.sum(0.5 * pa.m[real] * speed2)))
         h['max_speed'].append(float(np.sqrt(speed2.max())))
         h['overlap_pair'].append(float(2 * R - gap.min()))
         h['overlap_wall'].append(float(wall))

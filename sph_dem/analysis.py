@@ -190,9 +190,11 @@ def count_inside_body(fluid, bodies, body, inside, centre):
     in the body's initial placement (centre of mass ``centre``); the fluid
     is moved into that placement with the body's position and rotation
     matrix ``R``. Shrink ``inside`` by half a spacing: fluid particles sit
-    that far from a wall."""
+    that far from a wall. Ghost copies (``tag`` not 0) are not counted."""
     R = bodies.R[9 * body:9 * body + 9].reshape(3, 3)
-    rel = np.c_[fluid.x - bodies.x[body], fluid.y - bodies.y[body],
-                fluid.z - bodies.z[body]] @ R
+    real = fluid.tag == 0
+    rel = np.c_[fluid.x[real] - bodies.x[body],
+                fluid.y[real] - bodies.y[body],
+                fluid.z[real] - bodies.z[body]] @ R
     x = rel + np.asarray(centre, float)
     return int(np.count_nonzero(inside(*x.T)))

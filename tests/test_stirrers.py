@@ -53,7 +53,8 @@ def test_stirrer_power():
 
 def test_fluid_watch_stops_on_volume_drift_and_fluid_inside_the_stirrer():
     """The run-time checks of the stirred tank: 1 % of fluid volume, and
-    no fluid particle inside the (turned, moved) stirrer."""
+    no fluid particle inside the (turned, moved) stirrer. A ghost copy
+    (``tag`` 1, as of a periodic or remote neighbour) counts for neither."""
     from types import SimpleNamespace
 
     from pysph.base.utils import get_particle_array
@@ -61,8 +62,10 @@ def test_fluid_watch_stops_on_volume_drift_and_fluid_inside_the_stirrer():
     from sph_dem.geometry import box_union
     from sph_dem.rigid_body import RigidBodies
     from sph_dem.validation import FluidWatch, SimulationUnstable
-    fluid = get_particle_array(name='fluid', x=[0.0, 0.0], y=[0.0, 1.0],
-                               m=[1.0, 1.0], rho=[1000.0, 1000.0])
+    fluid = get_particle_array(name='fluid', x=[0.0, 0.0, 0.0],
+                               y=[0.0, 1.0, 1.0], m=[1.0, 1.0, 1.0],
+                               rho=[1000.0, 1000.0, 1000.0])
+    fluid.tag[2] = 1                      # a ghost copy of particle 1
     members = get_particle_array(name='stirrer', x=[2.0, 2.1], y=[0.0, 0.0],
                                  m=[1.0, 1.0])
     members.add_property('body_id', type='int')
@@ -84,7 +87,7 @@ def test_fluid_watch_stops_on_volume_drift_and_fluid_inside_the_stirrer():
     stirrer.array.R[:] = np.array([[0, -1, 0], [1, 0, 0], [0, 0, 1]],
                                   float).ravel()
     stirrer.array.y[0] += 1.0
-    fluid.x[1], fluid.y[1] = 2.05, 1.0 + 0.13   # inside only if turned
+    fluid.x[1:], fluid.y[1:] = 2.05, 1.0 + 0.13  # inside only if turned
     with pytest.raises(SimulationUnstable, match='1 fluid particles inside'):
         watch(step, 0.4)
     watch(SimpleNamespace(count=11), 0.5)  # not a checking step
