@@ -583,8 +583,9 @@ class SPHDEMScheme(Scheme):
                              else gravity, contact=contact)
         self.bodies.append(bodies)
         if self.solver is not None:
-            dt = bodies.time_step(max_angle)
-            if dt < self.solver.dt or not (self.fluids or self.spheres):
+            dt = bodies.time_step(max_angle)     # inf when nothing spins
+            if dt < self.solver.dt or (
+                    np.isfinite(dt) and not (self.fluids or self.spheres)):
                 self.solver.dt = dt
             if contact is not None:
                 dt_contact = contact.time_step(bodies)

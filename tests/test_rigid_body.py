@@ -89,6 +89,18 @@ def test_rigid_body_only_scene_is_lean():
     assert type(s.solver.integrator).__name__ == 'RigidBodyKDKIntegrator'
 
 
+def test_rigid_body_only_step_turns_the_fastest_body_by_max_angle():
+    """Bodies alone: the step turns the fastest body by ``max_angle``
+    (0.02 rad at 4 rad/s: 5 ms); bodies that do not spin keep the step
+    given to the solver, not an infinite one."""
+    for omega, dt in (([[0.0, 0.0, 4.0], [0.0, 1.0, 0.0]], 0.005),
+                      (None, 1e-3)):
+        s = SPHDEMScheme(dim=3, rigid_bodies=['members'])
+        s.configure_solver(tf=1.0, dt=1e-3)
+        s.make_rigid_bodies(two_bodies(), omega=omega)
+        assert s.solver.dt == pytest.approx(dt)
+
+
 @pytest.mark.slow
 def test_free_brick_conserves_momentum_and_energy_over_100_turns(
         run_example):
