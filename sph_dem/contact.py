@@ -138,8 +138,17 @@ class DEMBodyForce(Equation):
 
 
 class HertzSphereContact(Equation):
-    r"""Frictionless Hertz contact between spheres (normal force only).
+    r"""Frictionless Hertz contact between spheres (normal force only):
+    the module docstring's :math:`F_n` along :math:`\mathbf{n}`,
 
+    .. math::
+        \mathbf{F}_i \mathrel{+}= \max\left(0,\; k_n \delta^{3/2} -
+        \alpha \sqrt{m^* k_n}\,\delta^{1/4}\, \mathbf{v}_{ij}\cdot
+        \mathbf{n}\right)\mathbf{n}, \qquad k_n = \tfrac{4}{3} E^*
+        \sqrt{R^*}
+
+    with :math:`\mathbf{v}_{ij}` from the predicted velocities ``up, vp,
+    wp`` (spin adds nothing along :math:`\mathbf{n}`).
     ``alpha`` is the dimensionless normal damping for the pair restitution.
     Sources may be the destination itself (the pair with itself is skipped)
     or other sphere arrays.

@@ -61,7 +61,13 @@ class FluidForceOnBody(Equation):
     :math:`\bar{\mathbf{x}}_d` and :math:`\mathbf{G}_d` of the implicit
     dummy acceleration (module docstring), with ``wij`` from
     :class:`sph_dem.walls.AdamiWallState`. With ``r0`` > 0, also the
-    reaction of :class:`sph_dem.walls.BoundaryRepulsion`.
+    reaction of :class:`sph_dem.walls.BoundaryRepulsion` on the fluid
+    particles nearer than ``r0``,
+
+    .. math::
+        \mathbf{F}_d \mathrel{+}= \sum_{f:\, r_{df} < r_0} m_f\, c_0^2
+        \left(1 - \frac{r_{df}}{r_0}\right)^2
+        \frac{\mathbf{x}_{df}}{r_0\, r_{df}}.
     """
 
     def __init__(self, dest, sources, nu=0.0, alpha=0.0, c0=0.0,
