@@ -49,11 +49,9 @@ from scipy.spatial import cKDTree
 
 from sph_dem.analysis import BodyHistory
 from sph_dem.app import StirredTankApplication
-from sph_dem.body_contact import Obstacle
 from sph_dem.geometry import (add_surface_layer, ball, box_union,
-                              lattice_box, particle_array, round_body,
-                              solid_body, still_water_tank, surface_normals,
-                              union)
+                              lattice_box, particle_array, round_bodies,
+                              solid_body, still_water_tank, union)
 from sph_dem.mixing import mixing_series
 from sph_dem.scheme import PlaneWall, SPHDEMScheme
 from sph_dem.stirrers import RotatingImpeller
@@ -75,6 +73,7 @@ GUARD_RANGE = 0.75                # the safeguard's range / dx
 class StirredTank3D(StirredTankApplication):
     case = 'stirred_tank_3d'
     record_every = 20
+    FINAL_TIME = 3.0
 
     def add_user_options(self, group):
         group.add_argument('--d-dx', type=float, default=4.0, dest='d_dx',
@@ -101,12 +100,6 @@ class StirredTank3D(StirredTankApplication):
                             c0=1.0, h0=1.0, nu=NU, alpha=0.1,
                             kernel='WendlandQuintic',
                             body_guard='proximity')
-
-    def configure_scheme(self):
-        tf = self.options.final_time or 3.0
-        self.scheme.configure_solver(
-            tf=tf, pfreq=10**9,
-            output_at_times=np.linspace(0, tf, self.options.n_frames + 1)[1:])
 
     def sphere_centres(self):
         """Centres of the block of spheres and their population."""
@@ -141,23 +134,17 @@ class StirredTank3D(StirredTankApplication):
                                        o.hdx, layers, RHO0, self.scheme.c0,
                                        G, exclude=union([imp_inside]
                                                         + in_spheres))
-        coords, ids, masses = [[], [], []], [], []
-        for k, c in enumerate(centres):
-            pts, mass = round_body(c, r, dx, layers, self.rho[pop[k]])
-            for axis in range(3):
-                coords[axis].append(pts[axis])
-            ids.append(np.full(pts[0].size, k))
-            masses.append(mass)
-        spheres = particle_array('spheres', [np.concatenate(c)
-                                             for c in coords], dx, RHO0,
-                                 o.hdx, body_id=np.concatenate(ids))
+        spheres, masses = round_bodies('spheres', centres,
+                                       np.full(len(centres), r),
+                                       np.take(self.rho, pop), dx, layers,
+                                       RHO0, o.hdx)
         # The spheres' lattices go through their centres, not the fluid's:
         # fluid points just outside a sphere can lie a fraction of a spacing
         # from its outer dummy particles, where the no-penetration safeguard
         # would throw them off. Leave out fluid within its range (by
         # default GUARD_RANGE spacings; --repulsion sets it).
-        near, _ = cKDTree(np.c_[tuple(np.concatenate(c) for c in coords)]
-                          ).query(np.c_[fluid.x, fluid.y, fluid.z])
+        near, _ = cKDTree(np.c_[spheres.x, spheres.y, spheres.z]).query(
+            np.c_[fluid.x, fluid.y, fluid.z])
         guard = self.scheme.repulsion * self.scheme.h0
         fluid.remove_particles(np.nonzero(near < guard)[0])
         span = 0.5 * BLADE[0] + dx
@@ -172,12 +159,8 @@ class StirredTank3D(StirredTankApplication):
                               (spheres.x, spheres.y, spheres.z), dx)
             add_surface_layer(impeller, imp_inside, imp_xyz, dx)
         self.scheme.setup_properties([fluid, wall, spheres, impeller])
-        impeller_bodies = self.scheme.make_rigid_bodies(
-            impeller, name='impeller_body', mass_properties=[imp_mass])
-        impeller_bodies.prescribe(0, motion)
-        obstacle = Obstacle(impeller_bodies, surface_normals(
-            imp_inside, imp_xyz, dx), self.wall_material(), 0.5 * dx)
-        self.watch_stirrer(fluid, impeller_bodies, obstacle, imp_inside, 3)
+        self.make_stirrer(fluid, impeller, 'impeller', imp_mass, motion,
+                          imp_inside, imp_xyz)
         planes = [PlaneWall((0, 0, 0), (0, 1, 0)),
                   PlaneWall((0, 0, 0), (1, 0, 0)),
                   PlaneWall((LX, 0, 0), (-1, 0, 0)),
@@ -192,7 +175,7 @@ class StirredTank3D(StirredTankApplication):
                                            LZ + pad)),
             'sphere_bodies': ((0, 0, 0), (LX, 10 * TANK_HEIGHT, LZ))})
         return [fluid, wall, spheres, impeller, self.bodies.array,
-                impeller_bodies.array]
+                self.stirrer.array]
 
     def post_process(self, info_fname):
         self.read_info(info_fname)

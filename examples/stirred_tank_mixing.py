@@ -56,11 +56,9 @@ import numpy as np
 
 from sph_dem.analysis import BodyHistory
 from sph_dem.app import StirredTankApplication
-from sph_dem.body_contact import Obstacle
 from sph_dem.geometry import (add_surface_layer, ball, box_union,
-                              lattice_box, particle_array, round_body,
-                              solid_body, still_water_tank, surface_normals,
-                              union)
+                              lattice_box, particle_array, round_bodies,
+                              solid_body, still_water_tank, union)
 from sph_dem.mixing import mixing_series
 from sph_dem.scheme import PlaneWall, SPHDEMScheme
 from sph_dem.stirrers import PaddleMotion, RotatingImpeller
@@ -96,6 +94,7 @@ REST_SPEED = 0.05 * np.sqrt(G * D)
 class StirredTankMixing(StirredTankApplication):
     case = 'stirred_tank_mixing'
     record_every = 20
+    FINAL_TIME = 11.0
 
     def add_user_options(self, group):
         group.add_argument('--d-dx', type=float, default=5.0, dest='d_dx',
@@ -138,13 +137,6 @@ class StirredTankMixing(StirredTankApplication):
                             rigid_bodies=['disks', 'stirrer'], rho0=RHO0,
                             c0=1.0, h0=1.0, nu=NU, alpha=0.1,
                             body_guard='proximity')
-
-    def configure_scheme(self):
-        o = self.options
-        tf = o.final_time or 11.0
-        self.scheme.configure_solver(
-            tf=tf, pfreq=10**9,
-            output_at_times=np.linspace(0, tf, o.n_frames + 1)[1:])
 
     # ------------------------------------------------------------------
     def radii(self):
@@ -207,15 +199,9 @@ class StirredTankMixing(StirredTankApplication):
                                        closed=o.lid)
         # Disks: dummy layers on lattices through their own centres, with
         # the mass of the fill the fluid sees (else density 1050 floats).
-        coords, ids, masses = [[], []], [], []
-        for k, (c, r) in enumerate(zip(centres, radius)):
-            pts, mass = round_body(c, r, dx, layers, self.rho[pop[k]])
-            coords[0].append(pts[0])
-            coords[1].append(pts[1])
-            ids.append(np.full(pts[0].size, k))
-            masses.append(mass)
-        disks = particle_array('disks', [np.concatenate(c) for c in coords],
-                               dx, RHO0, o.hdx, body_id=np.concatenate(ids))
+        disks, masses = round_bodies('disks', centres, radius,
+                                     np.take(self.rho, pop), dx, layers,
+                                     RHO0, o.hdx)
         st_xy, st_mass = solid_body(stir_inside, np.min(boxes, axis=(0, 1)),
                                     np.max(boxes, axis=(0, 1)), dx, layers,
                                     7800.0, origin=(0.0, 0.0))
@@ -225,12 +211,8 @@ class StirredTankMixing(StirredTankApplication):
             add_surface_layer(disks, in_disks, (disks.x, disks.y), dx)
             add_surface_layer(stirrer, stir_inside, st_xy, dx)
         self.scheme.setup_properties([fluid, wall, disks, stirrer])
-        stirrer_bodies = self.scheme.make_rigid_bodies(
-            stirrer, name='stirrer_body', mass_properties=[st_mass])
-        stirrer_bodies.prescribe(0, motion)
-        obstacle = Obstacle(stirrer_bodies, surface_normals(
-            stir_inside, st_xy, dx), self.wall_material(), 0.5 * dx)
-        self.watch_stirrer(fluid, stirrer_bodies, obstacle, stir_inside, 2)
+        self.make_stirrer(fluid, stirrer, 'stirrer', st_mass, motion,
+                          stir_inside, st_xy)
         planes = [PlaneWall((0, 0, 0), (0, 1, 0)),
                   PlaneWall((0, 0, 0), (1, 0, 0)),
                   PlaneWall((WIDTH, 0, 0), (-1, 0, 0))]

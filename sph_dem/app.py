@@ -267,10 +267,10 @@ class StirredTankApplication(SPHDEMApplication):
     """What the stirred-tank examples (2D and 3D) share: particles (rigid
     bodies with body-level contact) stirred by a prescribed stirrer.
 
-    ``create_particles`` of a subclass sets ``self.bodies`` (the particles'
-    :class:`~sph_dem.rigid_body.RigidBodies`, with its contact), and calls
-    :meth:`watch_stirrer` with the stirrer's bodies, its contact obstacle
-    and its shape. Then, during the run:
+    ``create_particles`` of a subclass makes the stirrer with
+    :meth:`make_stirrer` and then the particles' bodies with
+    :meth:`make_particle_bodies`; ``FINAL_TIME`` is the run's default end.
+    Then, during the run:
 
     - every step, the largest contact overlap beyond the gap must stay
       below ``--max-overlap`` times the radius;
@@ -350,15 +350,31 @@ class StirredTankApplication(SPHDEMApplication):
             raise ValueError('--densities must be two positive numbers, e.g. '
                              '1050,2500, got %r.' % o.densities)
 
-    def watch_stirrer(self, fluid, stirrer, obstacle, inside, dim):
-        """Start the checks and records of the stirrer (body 0 of
-        ``stirrer``; ``inside(x, y[, z])`` its shape at the start)."""
-        from .geometry import shrunk
+    def configure_scheme(self):
+        tf = self.options.final_time or self.FINAL_TIME
+        self.scheme.configure_solver(
+            tf=tf, pfreq=10**9, output_at_times=np.linspace(
+                0, tf, self.options.n_frames + 1)[1:])
+
+    def make_stirrer(self, fluid, members, name, mass, motion, inside,
+                     coords):
+        """The stirrer (after the scheme's ``setup_properties``): one rigid
+        body of the array ``members`` (its dummy particles at ``coords``,
+        from ``inside(x, y[, z])``, its shape at the start), with
+        :class:`~sph_dem.rigid_body.MassProperties` ``mass``, moving as
+        ``motion`` prescribes; a contact obstacle for the particles; and
+        the checks and records of the run."""
+        from .body_contact import Obstacle
+        from .geometry import shrunk, surface_normals
         from .validation import FluidWatch
+        stirrer = self.scheme.make_rigid_bodies(
+            members, name=name + '_body', mass_properties=[mass])
+        stirrer.prescribe(0, motion)
         self.stirrer = stirrer
-        self.obstacle = obstacle
+        self.obstacle = Obstacle(stirrer, surface_normals(
+            inside, coords, self.dx), self.wall_material(), 0.5 * self.dx)
         self.fluid_watch = FluidWatch(fluid, [(
-            stirrer, 0, shrunk(inside, 0.5 * self.dx, dim),
+            stirrer, 0, shrunk(inside, 0.5 * self.dx, len(coords)),
             stirrer.x[0].copy())], volume_bound=self.VOLUME_BOUND)
         self.stirrer_log = {k: [] for k in ('t', 'x', 'v', 'omega', 'F_fluid',
                                             'T_fluid', 'F_particles',
@@ -378,7 +394,7 @@ class StirredTankApplication(SPHDEMApplication):
     def make_particle_bodies(self, members, name, masses, radius, planes,
                              v_max):
         """``self.bodies``: the particles' rigid bodies, touching each other,
-        the ``planes`` and the stirrer (after :meth:`watch_stirrer`) with
+        the ``planes`` and the stirrer (after :meth:`make_stirrer`) with
         restitution 0.5 and a contact gap of one spacing; contacts in
         sub-steps unless ``--single-rate``."""
         from .body_contact import BodyContact

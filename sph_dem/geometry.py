@@ -293,6 +293,24 @@ def disk_mass_properties(centre, radius, rho, dim):
     return MassProperties(mass, tuple(c), inertia)
 
 
+def round_bodies(name, centres, radii, densities, dx, layers, rho0, hdx):
+    """One particle array of the dummy particles of several disks or
+    spheres (:func:`round_body`, each on a lattice through its own centre),
+    with ``body_id`` numbering them in the order of ``centres``, and the
+    list of their :class:`~sph_dem.rigid_body.MassProperties`."""
+    dim = len(centres[0])
+    coords, ids, masses = [[] for _ in range(dim)], [], []
+    for k, (c, r, rho) in enumerate(zip(centres, radii, densities)):
+        pts, mass = round_body(c, r, dx, layers, rho)
+        for axis in range(dim):
+            coords[axis].append(pts[axis])
+        ids.append(np.full(pts[0].size, k))
+        masses.append(mass)
+    members = particle_array(name, [np.concatenate(c) for c in coords], dx,
+                             rho0, hdx, body_id=np.concatenate(ids))
+    return members, masses
+
+
 def still_water_tank(dx, width, depth, tank_height, hdx, layers, rho0, c0,
                      g, exclude=None, closed=False):
     """Water at rest in an open tank, y up: a fluid block ``width`` by
