@@ -733,8 +733,8 @@ class StirredTankStudy(PySPHProblem):
                     # overtop them at 5 m/s, and at 3 m/s too (the mixed
                     # population at 7.2 s): its tank is closed at the wall
                     # top. The impeller's surface stayed below 2.1 m of the
-                    # 4.95 m walls (3 m/s, with its shaft at 5 D; not yet
-                    # measured at 6 D). At 5 m/s the jets reach 15 m/s,
+                    # 4.95 m walls (3 m/s: 2.02 m with its shaft at 5 D,
+                    # 2.03 m at 6 D). At 5 m/s the jets reach 15 m/s,
                     # so the sound speed is doubled (docs/stirred_tank.md).
                     lid = dict(lid=None) if stirrer == 'paddle' else {}
                     c0 = dict(c0=100) if v >= 5 else {}
