@@ -118,11 +118,8 @@ class Bed(SPHDEMApplication):
         h['overlap_wall'].append(float(wall))
 
     def post_process(self, info_fname):
-        path = os.path.join(self.output_dir, 'history.npz')
-        if getattr(self, 'history', None):
-            np.savez(path, **self.history)
         self.read_info(info_fname)
-        h = dict(np.load(path))
+        h = self.step_history()
         rest = float(h['max_speed'][-1] / np.sqrt(G * R))
         summary = {
             'n_spheres': self.options.n, 'dim': self.options.dim,

@@ -113,12 +113,9 @@ class NormalImpact(SPHDEMApplication):
         self.history['relative_speed'].append(pa.u[1] - pa.u[0])
 
     def post_process(self, info_fname):
-        history = os.path.join(self.output_dir, 'history.npz')
-        if getattr(self, 'history', None):
-            np.savez(history, **self.history)
         self.read_info(info_fname)
+        h = self.step_history()
         o = self.options
-        h = dict(np.load(os.path.join(self.output_dir, 'history.npz')))
         E_star = effective_modulus(GLASS, GLASS)
         m_star, v = sphere_mass(o.dim) / 2, 2 * o.speed
         t_ref, d_ref, f_ref = hertz_impact(E_star, R / 2, m_star, v)

@@ -92,12 +92,9 @@ class SlidingSphere(SPHDEMApplication):
         self.history['wz_mirror'].append(pa.wz[1])
 
     def post_process(self, info_fname):
-        path = os.path.join(self.output_dir, 'history.npz')
-        if getattr(self, 'history', None):
-            np.savez(path, **self.history)
         self.read_info(info_fname)
+        h = self.step_history()
         o = self.options
-        h = dict(np.load(path))
         v_th, w_th, v_roll, _ = rolling_theory(h['t'], o.v0, o.mu, o.dim)
         errors = {
             'final_speed_rel': abs(h['u'][-1] / v_roll - 1),

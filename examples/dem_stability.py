@@ -12,8 +12,6 @@ allows overlaps above 1 % of R for soft, fast impacts; the table says which).
     python examples/dem_stability.py --E 4e11 --speed 50 --radius-ratio 10
 """
 
-import os
-
 import numpy as np
 
 from sph_dem.app import SPHDEMApplication
@@ -127,15 +125,14 @@ class StabilityCase(SPHDEMApplication):
         self.history['overlap'].append(self._overlap(pa))
 
     def post_process(self, info_fname):
-        path = os.path.join(self.output_dir, 'history.npz')
         if getattr(self, 'history', None):
             pa = self.particles[0]
-            rel = (pa.u[0] if self.options.target == 'wall'
-                   else pa.u[1] - pa.u[0])
-            np.savez(path, rebound=rel, ke0=self.ke0, **self.history)
+            self.history.update(rebound=(
+                pa.u[0] if self.options.target == 'wall'
+                else pa.u[1] - pa.u[0]), ke0=self.ke0)
         self.read_info(info_fname)
+        h = self.step_history()
         o = self.options
-        h = dict(np.load(path))
         overlap_max = float(np.max(h['overlap']))
         restitution = float(h['rebound']) / o.speed
         summary = {

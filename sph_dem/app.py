@@ -245,6 +245,17 @@ class SPHDEMApplication(Application):
     def _summary(self):
         return run_summary(self.output_dir, self.info_filename, self.fname)
 
+    def step_history(self):
+        """The per-step records ``self.history`` (lists of numbers, from
+        ``post_step``): saved to ``history.npz`` in the output directory when
+        this process ran the steps, and read back from it, so that
+        post-processing alone (``--post-process``) sees the same arrays.
+        Call it after ``read_info``, which sets the output directory."""
+        path = os.path.join(self.output_dir, 'history.npz')
+        if getattr(self, 'history', None):
+            np.savez(path, **self.history)
+        return dict(np.load(path))
+
     def save_results(self, errors, curves, **extra):
         """Write results.json. Post-processing alone (``--post-process``)
         keeps the code version of the run from its earlier results.json
