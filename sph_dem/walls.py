@@ -1,9 +1,10 @@
 r"""Adami et al. (2012) generalised wall boundary condition (paper eqs. 13-15).
 
 Walls and immersed bodies (:mod:`sph_dem.coupling`) are layers of ghost
-particles that fill the kernel support behind the fluid. Each step their velocity and pressure
-are extrapolated from the neighbouring fluid, so that the fluid sees no-slip
-and no-penetration at a wall that may move and accelerate.
+particles that fill the kernel support behind the fluid. Each step their
+velocity and pressure are extrapolated from the neighbouring fluid, so that
+the fluid sees no-slip and no-penetration at a wall that may move and
+accelerate.
 
 A wall particle array carries its own (prescribed) velocity ``u, v, w`` and
 acceleration ``au, av, aw``, and the extrapolated ghost state
