@@ -30,6 +30,11 @@ RHO0 = 1000.0
 G = 9.81
 
 
+def sound_speed(height):
+    """c0 = 10 sqrt(2 g H): ten times the fastest free-fall speed."""
+    return 10.0 * np.sqrt(2.0 * G * height)
+
+
 class HydrostaticTank(SPHDEMApplication):
     case = 'hydrostatic_tank'
 
@@ -60,8 +65,7 @@ class HydrostaticTank(SPHDEMApplication):
         require_inside('fluid block', (0.0, 0.0), (o.width, o.height),
                        (0.0, 0.0), (o.width, o.tank_height),
                        'Make --tank-height at least --height.')
-        c0 = 10.0 * np.sqrt(2.0 * G * o.height)
-        self.scheme.configure(c0=c0, h0=o.hdx * o.dx, nu=o.nu,
+        self.scheme.configure(c0=sound_speed(o.height), h0=o.hdx * o.dx, nu=o.nu,
                               gravity=(0.0, -G, 0.0))
 
     def create_scheme(self):
@@ -113,8 +117,7 @@ class HydrostaticTank(SPHDEMApplication):
         y = fluid.y
         interior = y < H - 3 * dx
         p_exact = hydrostatic_pressure(y, RHO0, G, H)
-        c0 = 10.0 * np.sqrt(2.0 * G * H)
-        wc_offset = G * H / (2.0 * c0 ** 2)
+        wc_offset = G * H / (2.0 * sound_speed(H) ** 2)
         errors = {
             'bottom_pressure_rel': abs(float(np.mean(p_bottom[late]))),
             'bottom_pressure_rel_wc': abs(float(np.mean(p_bottom[late])) -

@@ -114,7 +114,7 @@ class BoundaryRepulsion(Equation):
         self.r0 = r0
         super().__init__(dest, sources)
 
-    def loop(self, d_idx, s_idx, d_au, d_av, d_aw, XIJ, RIJ):
+    def loop(self, d_idx, d_au, d_av, d_aw, XIJ, RIJ):
         if RIJ < self.r0 and RIJ > 1e-12:
             s = 1.0 - RIJ / self.r0
             f = self.c0sq * s * s / (self.r0 * RIJ)
