@@ -65,11 +65,15 @@ class CubeWaterEntry3D(SPHDEMApplication):
                            'that divides the tank: 6, 12).')
         group.add_argument('--hdx', type=float, default=1.2,
                            help='Smoothing length over particle spacing.')
+        group.add_argument('--gap', type=float, default=GAP,
+                           help='Contact gap between the cube and the walls, '
+                           'in particle spacings (default %(default)s).')
         self.add_resume_option(group)
 
     def consume_user_options(self):
         o = self.options
         require_positive('--side-dx', o.side_dx)
+        require_positive('--gap', o.gap)
         if o.side_dx % 2:
             raise ValueError('--side-dx must be even (the cube starts '
                              'centred on the free surface), got %d.'
@@ -118,7 +122,7 @@ class CubeWaterEntry3D(SPHDEMApplication):
         contact = BodyContact(
             Material(1e8, 0.3, RHO_B), planes=planes,
             wall_material=Material(3e9, 0.35, 1200.0), restitution=0.3,
-            wall_restitution=0.3, point_radius=0.5 * dx, gap=GAP * dx,
+            wall_restitution=0.3, point_radius=0.5 * dx, gap=o.gap * dx,
             v_max=0.5, steps_per_contact=15)
         self.bodies = self.scheme.make_rigid_bodies(
             cube, mass_properties=[mass], contact=contact)
@@ -155,7 +159,7 @@ class CubeWaterEntry3D(SPHDEMApplication):
                       h['omega'][:, 0], axis=1)}}
         out = self.save_results(errors, curves, dx=self.dx,
                                 resting_centre_expected=0.5 * SIDE +
-                                GAP * self.dx,
+                                self.options.gap * self.dx,
                                 balance_fits={name: self.balance_fits(name)
                                               for name in REFS})
         self._plot(t, y, y_model)
@@ -169,7 +173,8 @@ class CubeWaterEntry3D(SPHDEMApplication):
         C_m = 0.7), stopping at the resting height of the contact gap."""
         return quasi_steady_sinking(
             t, rho_b, RHO0, SIDE, SIDE ** 3, SIDE ** 2, y0=DEPTH,
-            surface=DEPTH, drag=drag, g=G, y_stop=0.5 * SIDE + GAP * self.dx)
+            surface=DEPTH, drag=drag, g=G,
+            y_stop=0.5 * SIDE + self.options.gap * self.dx)
 
     def balance_fits(self, name):
         """Least-squares fits of the balance to a reference: which change
