@@ -652,7 +652,8 @@ class CubeWaterEntry3D(ExampleRuns):
     """Wu et al. (2014): a cube falling into a water tank, 3D."""
     name = 'cube_water_entry_3d'
     script = 'cube_water_entry_3d.py'
-    runs = {'side_dx_4': dict(side_dx=4), 'side_dx_6': dict(side_dx=6)}
+    runs = {'side_dx_4': dict(side_dx=4), 'side_dx_6': dict(side_dx=6),
+            'side_dx_4_gap_1': dict(side_dx=4, gap=1)}
     figures = ('height.png',)
 
 

@@ -5,8 +5,9 @@ water (the README's sources give 130 or 131 mm; 130 mm fits the lattice);
 the cube starts at rest with its centre on the free surface, sinks and
 lands on the bottom, which it meets through DEM contact of its surface
 particles (:class:`sph_dem.body_contact.BodyContact`, with a contact gap of
-two spacings that keeps a film of fluid particles under it, so it rests
-with its centre at 10 mm + 2 dx). The contact (E = 1e8 Pa against a wall
+two spacings, ``--gap``, that keeps a film of fluid particles under it, so
+it rests with its centre at 10 mm + 2 dx; one spacing keeps a film of one
+layer, docs/validation.md). The contact (E = 1e8 Pa against a wall
 of 3e9 Pa) is resolved for a landing at up to 0.5 m/s (the cube lands at
 about 0.45 m/s) with 15 steps, which keeps its time step above the fluid's
 (at 50 steps and 1 m/s it was 3.2 times smaller).
