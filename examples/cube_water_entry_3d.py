@@ -8,8 +8,9 @@ particles (:class:`sph_dem.body_contact.BodyContact`, with a contact gap of
 two spacings, ``--gap``, that keeps a film of fluid particles under it, so
 it rests with its centre at 10 mm + 2 dx; one spacing keeps a film of one
 layer, docs/validation.md). The contact (E = 1e8 Pa against a wall
-of 3e9 Pa) is resolved for a landing at up to 0.5 m/s (the cube lands at
-about 0.45 m/s) with 15 steps, which keeps its time step above the fluid's
+of 3e9 Pa) is resolved for a landing at 0.5 m/s with 15 steps (the cube
+lands at 0.54-0.55 m/s; the contact time goes as v^(-1/5), so that is 2 %
+shorter), which keeps its time step above the fluid's
 (at 50 steps and 1 m/s it was 3.2 times smaller).
 
 Compared with the experiment of Wu et al. (2014) (and Qiu et al.'s
@@ -39,7 +40,8 @@ from sph_dem.geometry import (particle_array, shrunk, solid_body,
                               still_water_tank, add_surface_layer)
 from sph_dem.materials import Material
 from sph_dem.scheme import PlaneWall, SPHDEMScheme
-from sph_dem.validation import Watchdog, require_positive
+from sph_dem.validation import (Watchdog, require_non_negative,
+                                 require_positive)
 from sph_dem.walls import wall_layers
 
 RHO0, G, NU = 1000.0, 9.81, 1e-6
@@ -74,7 +76,7 @@ class CubeWaterEntry3D(SPHDEMApplication):
     def consume_user_options(self):
         o = self.options
         require_positive('--side-dx', o.side_dx)
-        require_positive('--gap', o.gap)
+        require_non_negative('--gap', o.gap)
         if o.side_dx % 2:
             raise ValueError('--side-dx must be even (the cube starts '
                              'centred on the free surface), got %d.'

@@ -65,8 +65,8 @@ class HydrostaticTank(SPHDEMApplication):
         require_inside('fluid block', (0.0, 0.0), (o.width, o.height),
                        (0.0, 0.0), (o.width, o.tank_height),
                        'Make --tank-height at least --height.')
-        self.scheme.configure(c0=sound_speed(o.height), h0=o.hdx * o.dx, nu=o.nu,
-                              gravity=(0.0, -G, 0.0))
+        self.scheme.configure(c0=sound_speed(o.height), h0=o.hdx * o.dx,
+                              nu=o.nu, gravity=(0.0, -G, 0.0))
 
     def create_scheme(self):
         return SPHDEMScheme(fluids=['fluid'], walls=['wall'], dim=2,
