@@ -9,8 +9,9 @@ both. The kernels differ in support (3.6 dx against 2.6 dx: about 195
 against 85 neighbours a fluid particle), in the wall layers that cover it
 (4 against 3) and in the time step, which is h-limited (CFL). Prints, for
 each, the particles, the step, the wall time a step and per simulated
-second, and the ratio of the latter to the baseline's. ``--repeat`` alternates the two that many times (the machine's
-load changes the times; the best of each is compared). The first steps have
+second, and the ratio of the latter to the baseline's. ``--repeat``
+alternates the two that many times (the machine's load changes the times;
+the best of each is compared). The first steps have
 the impeller at rest (it starts at 0.3 s) and few contacts; a projection
 to a whole run from them assumes the step costs the same later.
 

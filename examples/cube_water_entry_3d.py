@@ -161,8 +161,7 @@ class CubeWaterEntry3D(SPHDEMApplication):
                   'tilt': {'t': t, 'omega': np.linalg.norm(
                       h['omega'][:, 0], axis=1)}}
         out = self.save_results(errors, curves, dx=self.dx,
-                                resting_centre_expected=0.5 * SIDE +
-                                self.options.gap * self.dx,
+                                resting_centre_expected=self.resting_centre(),
                                 balance_fits={name: self.balance_fits(name)
                                               for name in REFS})
         self._plot(t, y, y_model)
@@ -176,8 +175,12 @@ class CubeWaterEntry3D(SPHDEMApplication):
         C_m = 0.7), stopping at the resting height of the contact gap."""
         return quasi_steady_sinking(
             t, rho_b, RHO0, SIDE, SIDE ** 3, SIDE ** 2, y0=DEPTH,
-            surface=DEPTH, drag=drag, g=G,
-            y_stop=0.5 * SIDE + self.options.gap * self.dx)
+            surface=DEPTH, drag=drag, g=G, y_stop=self.resting_centre())
+
+    def resting_centre(self):
+        """Height of the centre of a cube resting on the floor: half its
+        side plus the contact gap."""
+        return 0.5 * SIDE + self.options.gap * self.dx
 
     def balance_fits(self, name):
         """Least-squares fits of the balance to a reference: which change
