@@ -8,7 +8,8 @@ One step of size :math:`\Delta t`:
 3. drift: :math:`\mathbf{x}^{n+1} = \mathbf{x}^n + \Delta t\,\mathbf{v}^{n+1/2}`,
    :math:`\rho^{n+1} = \rho^n + \Delta t\,(d\rho/dt)^{n+1/2}`
 4. forces at the new positions: :math:`\mathbf{a}^{n+1}` (equation stage 1)
-5. second half kick: :math:`\mathbf{v}^{n+1} = \mathbf{v}^{n+1/2} + \tfrac{\Delta t}{2}\mathbf{a}^{n+1}`
+5. second half kick:
+   :math:`\mathbf{v}^{n+1} = \mathbf{v}^{n+1/2} + \tfrac{\Delta t}{2}\mathbf{a}^{n+1}`
 
 Reusing the density rate of the previous force evaluation in step 3 (a
 plain leap-frog) is unstable for WCSPH; evaluating continuity with the

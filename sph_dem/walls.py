@@ -105,8 +105,8 @@ class BoundaryRepulsion(Equation):
     inside the face, where two wall particles' pushes along the wall cancel:
     a film running down a wall at 3 m/s paddle speed put a particle on the
     first wall layer's line at 2.8 s. The stiffness
-    :math:`2c_0^2/r_0^2` keeps it stable at the acoustic time step. :class:`sph_dem.coupling.FluidForceOnBody` gives
-    bodies its reaction.
+    :math:`2c_0^2/r_0^2` keeps it stable at the acoustic time step.
+    :class:`sph_dem.coupling.FluidForceOnBody` gives bodies its reaction.
     """
 
     def __init__(self, dest, sources, c0, r0):

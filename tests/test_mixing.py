@@ -76,8 +76,9 @@ def test_dispersion_suspension_and_segregation():
 def test_mixing_series_follows_a_segregated_bed_lifted_into_a_mixture():
     """Record 0: A resting in the left cell, B in the right (Lacey 0,
     nothing suspended, all at rest); record 1: both cells exactly half A,
-    everything lifted by 1 and rising (all suspended, none at rest). An ordered mixture beats a random one:
-    sigma^2 = 0 gives M = s0 / (s0 - s0 / 2) = 2 with 2 particles a cell."""
+    everything lifted by 1 and rising (all suspended, none at rest). An
+    ordered mixture beats a random one: sigma^2 = 0 gives
+    M = s0 / (s0 - s0 / 2) = 2 with 2 particles a cell."""
     bed = np.array([[0.25, 0.1], [0.25, 0.1], [0.75, 0.1], [0.75, 0.1]])
     mixed = bed[[0, 2, 1, 3]] + [0.0, 1.0]
     is_a = np.array([True, True, False, False])
