@@ -11,9 +11,9 @@ against 85 neighbours a fluid particle), in the wall layers that cover it
 each, the particles, the step, the wall time a step and per simulated
 second, and the ratio of the latter to the baseline's. ``--repeat``
 alternates the two that many times (the machine's load changes the times;
-the best of each is compared). The first steps have
-the impeller at rest (it starts at 0.3 s) and few contacts; a projection
-to a whole run from them assumes the step costs the same later.
+the best of each is compared). The first steps have the impeller at rest
+(it starts at 0.3 s) and few contacts; a projection to a whole run from
+them assumes the step costs the same later.
 
     python benchmarks/stirred_tank_3d_kernels.py [--steps 30] [--repeat 1]
         [--openmp]

@@ -64,9 +64,9 @@ class Obstacle:
     outer members, whose cells the spheres touch. ``material`` is the
     obstacle's, ``point_radius`` half the member spacing. The solid is the
     union of the members' lattice cells (squares or cubes of side
-    ``2 point_radius``, turning with the body); a
-    sphere touches the nearest point of the nearest outer cell, so a flat
-    face is flat and an edge or corner is sharp. (Touching the infinite
+    ``2 point_radius``, turning with the body); a sphere touches the nearest
+    point of the nearest outer cell, so a flat face is flat and an edge or
+    corner is sharp. (Touching the infinite
     plane of the nearest member instead reached past the paddle's corners:
     a disk below a moving paddle was found 60 % of its radius inside the
     plane of the paddle's side face.)
