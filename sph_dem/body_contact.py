@@ -66,10 +66,10 @@ class Obstacle:
     union of the members' lattice cells (squares or cubes of side
     ``2 point_radius``, turning with the body); a sphere touches the nearest
     point of the nearest outer cell, so a flat face is flat and an edge or
-    corner is sharp. (Touching the infinite
-    plane of the nearest member instead reached past the paddle's corners:
-    a disk below a moving paddle was found 60 % of its radius inside the
-    plane of the paddle's side face.)
+    corner is sharp. (Touching the infinite plane of the nearest member
+    instead reached past the paddle's corners: a disk below a moving paddle
+    was found 60 % of its radius inside the plane of the paddle's side
+    face.)
     ``force`` and ``torque`` (about each obstacle body's centre) hold the
     spheres' push on the obstacle from the last evaluation."""
 
