@@ -68,6 +68,32 @@ def convergence_order(resolutions, errors):
     return float(np.polyfit(x, y, 1)[0])
 
 
+def observed_order(spacings, values):
+    """Observed order ``p`` and extrapolated value ``f0`` of three solutions
+    ``values`` at ``spacings`` h1 > h2 > h3, from f_i = f0 + C h_i^p
+    (Richardson's extrapolation with a refinement ratio that may differ
+    between the pairs; Roache, *Verification and Validation in
+    Computational Science and Engineering*, 1998, ch. 5): p solves
+    (f1 - f2) / (f2 - f3) = (h1^p - h2^p) / (h2^p - h3^p). Returns
+    ``(nan, nan)`` when no p in (0, 20) does: the differences change sign
+    (oscillating) or shrink more slowly than any positive order."""
+    from scipy.optimize import brentq
+    h1, h2, h3 = spacings
+    f1, f2, f3 = values
+    if f2 == f3:
+        return np.nan, np.nan
+    r = (f1 - f2) / (f2 - f3)
+
+    def mismatch(p):
+        return (h1**p - h2**p) / (h2**p - h3**p) - r
+
+    lo, hi = 1e-6, 20.0
+    if mismatch(lo) * mismatch(hi) > 0:
+        return np.nan, np.nan
+    p = brentq(mismatch, lo, hi)
+    return float(p), float(f3 - (f2 - f3) * h3**p / (h2**p - h3**p))
+
+
 def _jsonable(value):
     """Plain JSON types; NaN and infinities become null."""
     if isinstance(value, dict):
