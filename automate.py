@@ -843,12 +843,115 @@ class StirredTankStudy(PySPHProblem):
         plt.close(fig)
 
 
+class StirredTankResolution(PySPHProblem):
+    """Resolution study of the stirred tank: the study's paddle case at
+    3 m/s, density 1050, closed tank (``paddle_rho_1050_v3``) at D/dx = 4,
+    5 and 6, to 2 s: the columns' entry (0.4-1 s) and the paddle's first
+    stroke (from 1 s). The disks' mean height, the paddle's power and the
+    Lacey index against time; a table of them at chosen times, with the
+    observed order and extrapolated value where the three resolutions give
+    one (:func:`sph_dem.analysis.observed_order`). Each run is kept whole
+    as a record (``docs/records/stirred_tank_resolution/``): 2 s of
+    series are small."""
+    resolutions = (4, 5, 6)
+    case = dict(stirrer='paddle', speed=3, density=1050, lid=None)
+    final_time = 2.0
+    heights_at = (0.55, 0.825, 1.1, 1.65, 2.0)
+    stroke = (1.0, 2.0)
+
+    def get_name(self):
+        return 'stirred_tank_resolution'
+
+    def setup(self):
+        self.cases = [Simulation(self.input_path('d_dx_%d' % n),
+                                 PY + 'stirred_tank_mixing.py', job_info=JOB,
+                                 d_dx=n, tf=self.final_time, **self.case,
+                                 **resume_if_stopped(
+                                     self.input_path('d_dx_%d' % n)))
+                      for n in self.resolutions]
+
+    def run(self):
+        from sph_dem.analysis import observed_order
+        from sph_dem.stirrers import stirrer_power
+        self.make_output_dir()
+        opts = dict(self.case, final_time=self.final_time)
+        fig, (ax_h, ax_p, ax_l) = plt.subplots(3, 1, figsize=(6, 9),
+                                               sharex=True)
+        rows, measured = [], []
+        for n, case in zip(self.resolutions, self.cases):
+            res, source = record_or_results(
+                self.get_name(), 'd_dx_%d' % n, case, thin=(),
+                opts=dict(opts, d_dx=n), since=StirredTankStudy.since)
+            if res is None or res['status'] != 'completed' or \
+                    source.startswith('outdated'):
+                rows.append(['%d' % n, '%s, %s' % (source, res['status'])
+                             if res else 'not run'] + [''] * 13)
+                continue
+            m, st = res['curves']['mixing'], res['curves']['stirrer']
+            t, ts = np.array(m['t']), np.array(st['t'])
+            fluid = stirrer_power(np.array(st['F_fluid']),
+                                  np.array(st['T_fluid']), np.array(st['v']),
+                                  np.array(st['omega']))
+            on = (ts >= self.stroke[0]) & (ts <= self.stroke[1])
+            heights = np.interp(self.heights_at, t, m['mean_up'])
+            values = list(heights) + [np.mean(np.array(st['power'])[on]),
+                                      np.mean(fluid[on]), m['lacey'][-1]]
+            measured.append((1.0 / n, values))
+            e = res['errors']
+            rows.append(['%d' % n, '%s (%s)' % (source, res['code_version'][
+                :7]), res['n_particles'], res['n_steps'],
+                '%.0f' % res['run_time_s']] +
+                ['%.4f' % h for h in heights] +
+                ['%.0f' % values[-3], '%.0f' % values[-2],
+                 '%.2f' % values[-1],
+                 '%.2g' % e['largest_overlap_over_R'],
+                 '%.2g' % e['fluid_volume_change_rel']])
+            label = 'D/dx = %d' % n
+            ax_h.plot(t, m['mean_up'], label=label)
+            bins = np.arange(0.0, self.final_time + 1e-9, 0.05)
+            which = np.digitize(ts, bins)
+            centres = [0.5 * (bins[i - 1] + bins[i]) for i in
+                       range(1, len(bins)) if np.any(which == i)]
+            ax_p.plot(centres, [np.mean(np.array(st['power'])[which == i])
+                                for i in range(1, len(bins))
+                                if np.any(which == i)], label=label)
+            ax_l.plot(t, m['lacey'], label=label)
+        if len(measured) == 3:
+            # Heights and powers; the Lacey index of 54 disks swings by up
+            # to 0.3 between outputs by chance, so it has no order.
+            spacings, values = zip(*measured)
+            fits = [observed_order(spacings, v) for v in zip(*values)][:-1]
+
+            def shown(value, fmt):
+                return 'none' if np.isnan(value) else fmt % value
+            rows.append(['order p'] + [''] * 4 +
+                        [shown(p, '%.2g') for p, _ in fits] + [''] * 3)
+            rows.append(['extrapolated'] + [''] * 4 +
+                        [shown(f, '%.4f') for _, f in fits[:-2]] +
+                        [shown(f, '%.0f') for _, f in fits[-2:]] + [''] * 3)
+        ax_h.set_ylabel("disks' mean height [m]")
+        ax_p.set_ylabel('paddle power, 0.05 s means [W/m]')
+        ax_l.set_ylabel('Lacey index')
+        ax_l.set_xlabel('t [s]')
+        ax_h.legend(fontsize=8)
+        fig.tight_layout()
+        fig.savefig(self.output_path('resolution.png'), dpi=200)
+        plt.close(fig)
+        write_table(self.output_path('table.md'),
+                    ['D/dx', 'from (code)', 'particles', 'steps',
+                     'run time [s]'] +
+                    ['mean height at %g s [m]' % t for t in self.heights_at] +
+                    ['mean power, %g-%g s [W/m]' % self.stroke,
+                     'its fluid part [W/m]', 'Lacey at %g s' % self.final_time,
+                     'max overlap / R', 'fluid volume change'], rows)
+
+
 PROBLEMS = [PoiseuilleProfile, PoiseuilleErrorVsRunTime, HydrostaticPressure,
             HydrostaticErrorVsRunTime, ChungOoiImpact, KharazObliqueImpact,
             DEMStability, CylinderWaterEntry, SettlingCylinder,
             TwoParticlesSettling, WedgeEntry, FloatingBody, CubeWaterEntry3D,
             CoupledExtremeCases, FastWaterEntry, StirredTankStudy,
-            StirredTank3D]
+            StirredTankResolution, StirredTank3D]
 
 SIMULATION_DIR, OUTPUT_DIR = 'outputs', os.path.join('manuscript', 'figures')
 
