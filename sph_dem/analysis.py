@@ -71,9 +71,9 @@ def convergence_order(resolutions, errors):
 def observed_order(spacings, values):
     """Observed order ``p`` and extrapolated value ``f0`` of three solutions
     ``values`` at ``spacings`` h1 > h2 > h3, from f_i = f0 + C h_i^p
-    (Richardson's extrapolation with a refinement ratio that may differ
-    between the pairs; Roache, *Verification and Validation in
-    Computational Science and Engineering*, 1998, ch. 5): p solves
+    (Richardson's extrapolation with refinement ratios that may differ
+    between the pairs, as in Celik et al., J. Fluids Eng. 130, 078001,
+    2008): p solves
     (f1 - f2) / (f2 - f3) = (h1^p - h2^p) / (h2^p - h3^p). Returns
     ``(nan, nan)`` when no p in (0, 20) does: the differences change sign
     (oscillating) or shrink more slowly than any positive order."""
