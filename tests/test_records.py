@@ -166,3 +166,53 @@ def test_impeller_records_from_before_the_raised_shaft_are_not_used(
     assert source('paddle_rho_1050_v3', '2e59f8a') == 'record'
     assert source('impeller_rho_1050_v3', 'ab0f119') == 'record'
     assert source('paddle_rho_1050_v3', 'ab0f119') == 'record'
+
+
+def test_resolution_study_finds_the_order_of_synthetic_runs(tmp_path,
+                                                            monkeypatch):
+    """``StirredTankResolution`` from three made-up runs whose mean height
+    is 1 + 0.5 (dx/D)^2 and whose paddle power is 1000 + 2000 dx/D W/m
+    while the paddle moves (1-2 s): order 2 and limit 1 m, order 1 and
+    limit 1000 W/m."""
+    import os
+    import subprocess
+    sys.path.insert(0, ROOT)
+    import automate
+    monkeypatch.setattr(automate, 'RECORD_DIR', str(tmp_path / 'records'))
+    head = subprocess.run(['git', 'rev-parse', 'HEAD'], cwd=ROOT,
+                          capture_output=True, text=True).stdout.strip()
+    problem = automate.StirredTankResolution(str(tmp_path / 'outputs'),
+                                             str(tmp_path / 'figures'))
+    problem.setup()
+    t = [0.1 * k for k in range(21)]
+    for n, case in zip(problem.resolutions, problem.cases):
+        h = 1.0 / n
+        power = [1000 + 2000 * h if 1.0 <= s <= 2.0 else 0.0 for s in t]
+        res = {'status': 'completed', 'code_version': head,
+               'n_particles': 100 * n, 'n_steps': 10 * n, 'run_time_s': n,
+               'parameters': dict(stirrer='paddle', speed=3.0,
+                                  density=1050.0, lid=True, final_time=2.0,
+                                  d_dx=float(n)),
+               'errors': {'largest_overlap_over_R': 0.0,
+                          'fluid_volume_change_rel': 0.001},
+               'curves': {
+                   'mixing': {'t': t, 'mean_up': [1 + 0.5 * h ** 2] * 21,
+                              'lacey': [0.5] * 21},
+                   'stirrer': {'t': t, 'power': power,
+                               'F_fluid': [[-p, 0, 0] for p in power],
+                               'T_fluid': [[0, 0, 0]] * 21,
+                               'v': [[1, 0, 0]] * 21,
+                               'omega': [[0, 0, 0]] * 21}}}
+        os.makedirs(case.input_path())
+        with open(case.input_path('results.json'), 'w') as f:
+            json.dump(res, f)
+    problem.run()
+    rows = (tmp_path / 'figures' / 'stirred_tank_resolution' /
+            'table.md').read_text().splitlines()
+    order = rows[-2].split(' | ')
+    limit = rows[-1].split(' | ')
+    assert order[0] == '| order p' and limit[0] == '| extrapolated'
+    assert order[5:12] == ['2'] * 5 + ['1', '1']
+    assert limit[5:10] == ['1.0000'] * 5 and limit[10:12] == ['1000'] * 2
+    assert (tmp_path / 'records' / 'stirred_tank_resolution' /
+            'd_dx_6.json').exists()
