@@ -97,6 +97,15 @@ def record_or_results(problem, name, case, thin=('stirrer', 'mixing'),
     return res, source
 
 
+def short_version(code_version):
+    """A results' ``code_version`` as a table shows it: the commit's first
+    seven digits, and ``+changes`` when the checkout differed from it."""
+    if not code_version:
+        return '?'
+    commit, _, changes = code_version.partition('+')
+    return commit[:7] + ('+' + changes if changes else '')
+
+
 def resume_if_stopped(path):
     """``{'resume': None}`` (the option ``--resume``) for a case that was
     stopped with a checkpoint in ``path`` (a session ended, the machine went
@@ -779,7 +788,7 @@ class StirredTankStudy(PySPHProblem):
                 e['mean_layering_last_quarter'],
                 e['mean_resting_last_quarter']))
             rows.append([name, res['status'], '%s (%s)' % (
-                             source, (res.get('code_version') or '?')[:7]),
+                             source, short_version(res.get('code_version'))),
                          '%.0f' % res['run_time_s'],
                          '%.0f' % (res['run_time_s'] / res['t_final']),
                          '%.3f' % e['final_lacey_index'],
@@ -898,8 +907,9 @@ class StirredTankResolution(PySPHProblem):
                                       np.mean(fluid[on]), m['lacey'][-1]]
             measured.append((1.0 / n, values))
             e = res['errors']
-            rows.append(['%d' % n, '%s (%s)' % (source, res['code_version'][
-                :7]), res['n_particles'], res['n_steps'],
+            rows.append(['%d' % n, '%s (%s)' % (
+                source, short_version(res['code_version'])),
+                res['n_particles'], res['n_steps'],
                 '%.0f' % res['run_time_s']] +
                 ['%.4f' % h for h in heights] +
                 ['%.0f' % values[-3], '%.0f' % values[-2],
