@@ -858,8 +858,8 @@ class StirredTankResolution(PySPHProblem):
     5 and 6, to 2 s: the columns' entry (0.4-1 s) and the paddle's first
     stroke (from 1 s). The disks' mean height, the paddle's power and the
     Lacey index against time; a table of them at chosen times, with the
-    observed order and extrapolated value where the three resolutions give
-    one (:func:`sph_dem.analysis.observed_order`). Each run is kept whole
+    observed order and extrapolated value where the three finest
+    resolutions give one (:func:`sph_dem.analysis.observed_order`). Each run is kept whole
     as a record (``docs/records/stirred_tank_resolution/``): 2 s of
     series are small."""
     resolutions = (4, 5, 6)
@@ -926,10 +926,11 @@ class StirredTankResolution(PySPHProblem):
                                 for i in range(1, len(bins))
                                 if np.any(which == i)], label=label)
             ax_l.plot(t, m['lacey'], label=label)
-        if len(measured) == 3:
-            # Heights and powers; the Lacey index of 54 disks swings by up
-            # to 0.3 between outputs by chance, so it has no order.
-            spacings, values = zip(*measured)
+        if len(measured) >= 3:
+            # From the three finest. Heights and powers; the Lacey index of
+            # 54 disks swings by up to 0.3 between outputs by chance, so it
+            # has no order.
+            spacings, values = zip(*measured[-3:])
             fits = [observed_order(spacings, v) for v in zip(*values)][:-1]
 
             def shown(value, fmt):
