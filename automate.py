@@ -745,11 +745,15 @@ class StirredTankStudy(PySPHProblem):
                     # top. The impeller's surface stayed below 2.1 m of the
                     # 4.95 m walls (3 m/s: 2.02 m with its shaft at 5 D,
                     # 2.03 m at 6 D). At 5 m/s the jets reach 15 m/s,
-                    # so the sound speed is doubled (docs/stirred_tank.md).
+                    # so the sound speed is raised to 100 m/s, and alpha
+                    # lowered in proportion: the artificial viscosity,
+                    # alpha h c0 / 8, stays that of the 1 and 3 m/s cases
+                    # (alpha = 0.1, c0 = 41.6 m/s), so that every speed
+                    # stirs the same model fluid (docs/stirred_tank.md).
                     lid = dict(lid=None) if stirrer == 'paddle' else {}
-                    c0 = dict(c0=100) if v >= 5 else {}
+                    fast = dict(c0=100, alpha=0.0416) if v >= 5 else {}
                     yield '%s_%s_v%d' % (stirrer, pop, v), dict(
-                        stirrer=stirrer, speed=v, **opts, **lid, **c0)
+                        stirrer=stirrer, speed=v, **opts, **lid, **fast)
 
     def setup(self):
         self.cases = [Simulation(self.input_path(name),
