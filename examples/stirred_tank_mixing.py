@@ -109,7 +109,9 @@ class StirredTankMixing(StirredTankApplication):
                            'times the larger of the stirrer speed and the '
                            'disks\' entry speed). At 5 m/s the jets reach '
                            '15 m/s, and 50 m/s let a slam compress the fluid '
-                           'by 1 %%.')
+                           'by 1 %%. The artificial viscosity, alpha h c0 / 8, '
+                           'grows with c0: lower --alpha in proportion to keep '
+                           'the model fluid (the study: c0 100, alpha 0.0416).')
         group.add_argument('--lid', action='store_true', default=False,
                            help='Close the tank at the top of its walls (for '
                            'fast stirrers, whose jets overtop the walls).')
