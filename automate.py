@@ -902,33 +902,33 @@ class StirredTankResolution(PySPHProblem):
                 continue
             m, st = res['curves']['mixing'], res['curves']['stirrer']
             t, ts = np.array(m['t']), np.array(st['t'])
+            power = np.array(st['power'])
             fluid = stirrer_power(np.array(st['F_fluid']),
                                   np.array(st['T_fluid']), np.array(st['v']),
                                   np.array(st['omega']))
             on = (ts >= self.stroke[0]) & (ts <= self.stroke[1])
-            heights = np.interp(self.heights_at, t, m['mean_up'])
-            values = list(heights) + [np.mean(np.array(st['power'])[on]),
-                                      np.mean(fluid[on]), m['lacey'][-1]]
-            measured.append((1.0 / n, values))
+            heights = list(np.interp(self.heights_at, t, m['mean_up']))
+            mean_power, mean_fluid = np.mean(power[on]), np.mean(fluid[on])
+            lacey = m['lacey'][-1]
+            measured.append((1.0 / n, heights + [mean_power, mean_fluid,
+                                                 lacey]))
             e = res['errors']
             rows.append(['%d' % n, '%s (%s)' % (
                 source, short_version(res['code_version'])),
                 res['n_particles'], res['n_steps'],
                 '%.0f' % res['run_time_s']] +
                 ['%.4f' % h for h in heights] +
-                ['%.0f' % values[-3], '%.0f' % values[-2],
-                 '%.2f' % values[-1],
+                ['%.0f' % mean_power, '%.0f' % mean_fluid, '%.2f' % lacey,
                  '%.2g' % e['largest_overlap_over_R'],
                  '%.2g' % e['fluid_volume_change_rel']])
             label = 'D/dx = %d' % n
             ax_h.plot(t, m['mean_up'], label=label)
-            bins = np.arange(0.0, self.final_time + 1e-9, 0.05)
-            which = np.digitize(ts, bins)
-            centres = [0.5 * (bins[i - 1] + bins[i]) for i in
-                       range(1, len(bins)) if np.any(which == i)]
-            ax_p.plot(centres, [np.mean(np.array(st['power'])[which == i])
-                                for i in range(1, len(bins))
-                                if np.any(which == i)], label=label)
+            width, early = 0.05, ts < self.final_time
+            which = np.floor(ts[early] / width).astype(int)
+            filled = np.unique(which)
+            ax_p.plot((filled + 0.5) * width,
+                      [power[early][which == k].mean() for k in filled],
+                      label=label)
             ax_l.plot(t, m['lacey'], label=label)
         if len(measured) >= 3:
             # From the three finest. Heights and powers; the Lacey index of
