@@ -170,7 +170,7 @@ def test_impeller_records_from_before_the_raised_shaft_are_not_used(
 
 def test_resolution_study_finds_the_order_of_synthetic_runs(tmp_path,
                                                             monkeypatch):
-    """``StirredTankResolution`` from three made-up runs whose mean height
+    """``StirredTankResolution`` from made-up runs whose mean height
     is 1 + 0.5 (dx/D)^2 and whose paddle power is 1000 + 2000 dx/D W/m
     while the paddle moves (1-2 s): order 2 and limit 1 m, order 1 and
     limit 1000 W/m."""
