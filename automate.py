@@ -961,12 +961,81 @@ class StirredTankResolution(PySPHProblem):
                      'max overlap / R', 'fluid volume change'], rows)
 
 
+
+class StirredTankSafeguard(PySPHProblem):
+    """The no-penetration safeguard at the disks and the paddle over a whole
+    study case: the study's proximity form against the surface form
+    (``--body-guard surface``), paddle at 3 m/s, density 1050, closed tank,
+    to 11 s. The proximity run is the study's ``paddle_rho_1050_v3`` (its
+    run or record; this problem does not run it); the surface run is this
+    problem's only case. A table of the study's summary numbers side by
+    side, and the disks' mean height, Lacey and layering indices against
+    time (``safeguard.png``)."""
+    case = dict(stirrer='paddle', speed=3, density=1050, lid=None)
+    study_case = 'paddle_rho_1050_v3'
+    surface_case = 'paddle_rho_1050_v3_surface'
+
+    def get_name(self):
+        return 'stirred_tank_safeguard'
+
+    def setup(self):
+        path = self.input_path(self.surface_case)
+        self.cases = [Simulation(path, PY + 'stirred_tank_mixing.py',
+                                 job_info=JOB, body_guard='surface',
+                                 **self.case, **resume_if_stopped(path))]
+
+    def run(self):
+        self.make_output_dir()
+        study = Simulation(os.path.join(self.sim_dir, 'stirred_tank_study',
+                                        self.study_case), '')
+        forms = [('proximity (the study\'s)', 'stirred_tank_study',
+                  self.study_case, study, self.case),
+                 ('surface', self.get_name(), self.surface_case,
+                  self.cases[0], dict(self.case, body_guard='surface'))]
+        fig, axes = plt.subplots(3, 1, figsize=(6, 8), sharex=True)
+        rows = []
+        for label, problem, name, case, opts in forms:
+            res, source = record_or_results(problem, name, case, opts=opts,
+                                            since=StirredTankStudy.since)
+            if res is None or res['status'] != 'completed' or \
+                    source.startswith('outdated'):
+                rows.append([label, '%s, %s' % (source, res['status'])
+                             if res else 'not run'] + [''] * 8)
+                continue
+            e, m = res['errors'], res['curves']['mixing']
+            rows.append([label, '%s (%s)' % (
+                source, short_version(res['code_version'])),
+                '%.0f' % res['run_time_s'],
+                '%.2f' % e['mean_lacey_last_quarter'],
+                '%.2f' % e['mean_layering_last_quarter'],
+                '%.2f' % e['final_suspended_fraction'],
+                '%.2f' % e['mean_resting_last_quarter'],
+                '%.0f' % e['mean_power_W'],
+                '%.2g' % e['largest_overlap_over_R'],
+                '%.2g' % e['fluid_volume_change_rel']])
+            for ax, key in zip(axes, ('mean_up', 'lacey', 'layering')):
+                ax.plot(m['t'], m[key], label=label)
+        for ax, label in zip(axes, ("disks' mean height [m]", 'Lacey index',
+                                    'layering index')):
+            ax.set_ylabel(label)
+        axes[-1].set_xlabel('t [s]')
+        axes[0].legend(fontsize=8)
+        fig.tight_layout()
+        fig.savefig(self.output_path('safeguard.png'), dpi=200)
+        plt.close(fig)
+        write_table(self.output_path('table.md'),
+                    ['safeguard', 'from (code)', 'run time [s]',
+                     'Lacey, last quarter', 'layering, last quarter',
+                     'off the floor at the end', 'at rest, last quarter',
+                     'mean power [W/m]', 'max overlap / R',
+                     'fluid volume change'], rows)
+
 PROBLEMS = [PoiseuilleProfile, PoiseuilleErrorVsRunTime, HydrostaticPressure,
             HydrostaticErrorVsRunTime, ChungOoiImpact, KharazObliqueImpact,
             DEMStability, CylinderWaterEntry, SettlingCylinder,
             TwoParticlesSettling, WedgeEntry, FloatingBody, CubeWaterEntry3D,
             CoupledExtremeCases, FastWaterEntry, StirredTankStudy,
-            StirredTankResolution, StirredTank3D]
+            StirredTankResolution, StirredTankSafeguard, StirredTank3D]
 
 SIMULATION_DIR, OUTPUT_DIR = 'outputs', os.path.join('manuscript', 'figures')
 

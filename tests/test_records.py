@@ -216,3 +216,56 @@ def test_resolution_study_finds_the_order_of_synthetic_runs(tmp_path,
     assert limit[5:10] == ['1.0000'] * 5 and limit[10:12] == ['1000'] * 2
     assert (tmp_path / 'records' / 'stirred_tank_resolution' /
             'd_dx_6.json').exists()
+
+
+def test_safeguard_comparison_reads_the_study_run_and_its_own(tmp_path,
+                                                             monkeypatch):
+    """``StirredTankSafeguard`` puts the study's proximity case and its own
+    surface case side by side, and leaves out a surface run made without
+    ``--body-guard surface``."""
+    import os
+    import subprocess
+    sys.path.insert(0, ROOT)
+    import automate
+    monkeypatch.setattr(automate, 'RECORD_DIR', str(tmp_path / 'records'))
+    head = subprocess.run(['git', 'rev-parse', 'HEAD'], cwd=ROOT,
+                          capture_output=True, text=True).stdout.strip()
+    problem = automate.StirredTankSafeguard(str(tmp_path / 'outputs'),
+                                            str(tmp_path / 'figures'))
+    problem.setup()
+
+    def write_run(path, lacey, guard):
+        params = dict(stirrer='paddle', speed=3.0, density=1050.0, lid=True,
+                      body_guard=guard)
+        errors = dict(mean_lacey_last_quarter=lacey,
+                      mean_layering_last_quarter=0.25,
+                      final_suspended_fraction=0.5,
+                      mean_resting_last_quarter=0.125,
+                      mean_power_W=1234.4, largest_overlap_over_R=0.0,
+                      fluid_volume_change_rel=0.002)
+        t = [0.0, 5.5, 11.0]
+        res = {'status': 'completed', 'code_version': head, 'run_time_s': 99,
+               'parameters': params, 'errors': errors, 'curves': {
+                   'mixing': {'t': t, 'mean_up': [1.0] * 3,
+                              'lacey': [lacey] * 3, 'layering': [0.25] * 3},
+                   'stirrer': {'t': t, 'power': [0.0] * 3}}}
+        os.makedirs(path, exist_ok=True)
+        with open(os.path.join(path, 'results.json'), 'w') as f:
+            json.dump(res, f)
+
+    write_run(str(tmp_path / 'outputs' / 'stirred_tank_study' /
+                  'paddle_rho_1050_v3'), 1.11, None)
+    write_run(problem.cases[0].input_path(), 0.97, 'surface')
+    problem.run()
+    table = tmp_path / 'figures' / 'stirred_tank_safeguard' / 'table.md'
+    rows = [r.split(' | ') for r in table.read_text().splitlines()[2:]]
+    assert [r[3] for r in rows] == ['1.11', '0.97']
+    assert rows[1][4:9] == ['0.25', '0.50', '0.12', '1234', '0']
+    assert (tmp_path / 'figures' / 'stirred_tank_safeguard' /
+            'safeguard.png').exists()
+
+    # A run of the surface case made with the proximity form is not used.
+    write_run(problem.cases[0].input_path(), 0.97, None)
+    problem.run()
+    rows = [r.split(' | ') for r in table.read_text().splitlines()[2:]]
+    assert rows[1][1] == 'outdated run, completed'
