@@ -883,152 +883,152 @@ class StirredTankResolution(PySPHProblem):
                                      self.input_path('d_dx_%d' % n)))
                       for n in self.resolutions]
 
-    def run(self):
-        from sph_dem.analysis import observed_order
+    def completed(self, problem, name, case, opts):
+        """A run's or record's results if it completed with ``opts`` and
+        current code, else the table's row entry that says why not."""
+        res, source = record_or_results(problem, name, case, thin=(),
+                                        opts=dict(opts,
+                                                  final_time=self.final_time),
+                                        since=StirredTankStudy.since)
+        if res is None or res['status'] != 'completed' or \
+                source.startswith('outdated'):
+            return None, ('%s, %s' % (source, res['status']) if res
+                          else 'not run')
+        return res, '%s (%s)' % (source, short_version(res['code_version']))
+
+    def measure(self, res):
+        """The mean heights at ``heights_at``, the mean power and its fluid
+        part over ``stroke``, and the Lacey and layering indices at the end;
+        with the curves the figure plots."""
         from sph_dem.stirrers import stirrer_power
-        self.make_output_dir()
-        opts = dict(self.case, final_time=self.final_time)
-        fig, (ax_h, ax_p, ax_l) = plt.subplots(3, 1, figsize=(6, 9),
-                                               sharex=True)
-        rows, measured = [], []
-        for n, case in zip(self.resolutions, self.cases):
-            res, source = record_or_results(
-                self.get_name(), 'd_dx_%d' % n, case, thin=(),
-                opts=dict(opts, d_dx=n), since=StirredTankStudy.since)
-            if res is None or res['status'] != 'completed' or \
-                    source.startswith('outdated'):
-                rows.append(['%d' % n, '%s, %s' % (source, res['status'])
-                             if res else 'not run'] + [''] * 13)
-                continue
-            m, st = res['curves']['mixing'], res['curves']['stirrer']
-            t, ts = np.array(m['t']), np.array(st['t'])
-            power = np.array(st['power'])
-            fluid = stirrer_power(np.array(st['F_fluid']),
-                                  np.array(st['T_fluid']), np.array(st['v']),
-                                  np.array(st['omega']))
-            on = (ts >= self.stroke[0]) & (ts <= self.stroke[1])
-            heights = list(np.interp(self.heights_at, t, m['mean_up']))
-            mean_power, mean_fluid = np.mean(power[on]), np.mean(fluid[on])
-            lacey = m['lacey'][-1]
-            measured.append((1.0 / n, heights + [mean_power, mean_fluid,
-                                                 lacey]))
-            e = res['errors']
-            rows.append(['%d' % n, '%s (%s)' % (
-                source, short_version(res['code_version'])),
-                res['n_particles'], res['n_steps'],
-                '%.0f' % res['run_time_s']] +
-                ['%.4f' % h for h in heights] +
-                ['%.0f' % mean_power, '%.0f' % mean_fluid, '%.2f' % lacey,
+        m, st = res['curves']['mixing'], res['curves']['stirrer']
+        ts, power = np.array(st['t']), np.array(st['power'])
+        fluid = stirrer_power(np.array(st['F_fluid']),
+                              np.array(st['T_fluid']), np.array(st['v']),
+                              np.array(st['omega']))
+        on = (ts >= self.stroke[0]) & (ts <= self.stroke[1])
+        width, early = 0.05, ts < self.final_time
+        which = np.floor(ts[early] / width).astype(int)
+        filled = np.unique(which)
+        return dict(
+            heights=list(np.interp(self.heights_at, m['t'], m['mean_up'])),
+            power=np.mean(power[on]), fluid_power=np.mean(fluid[on]),
+            lacey=m['lacey'][-1], layering=m['layering'][-1],
+            curves=dict(t=m['t'], mean_up=m['mean_up'], lacey=m['lacey'],
+                        power_t=(filled + 0.5) * width,
+                        power=[power[early][which == k].mean()
+                               for k in filled]))
+
+    def row(self, res, measured):
+        e = res['errors']
+        return ([res['n_particles'], res['n_steps'],
+                 '%.0f' % res['run_time_s']] +
+                ['%.4f' % h for h in measured['heights']] +
+                ['%.0f' % measured['power'], '%.0f' % measured['fluid_power'],
+                 '%.2f' % measured['lacey'], '%.2f' % measured['layering'],
                  '%.2g' % e['largest_overlap_over_R'],
                  '%.2g' % e['fluid_volume_change_rel']])
-            label = 'D/dx = %d' % n
-            ax_h.plot(t, m['mean_up'], label=label)
-            width, early = 0.05, ts < self.final_time
-            which = np.floor(ts[early] / width).astype(int)
-            filled = np.unique(which)
-            ax_p.plot((filled + 0.5) * width,
-                      [power[early][which == k].mean() for k in filled],
-                      label=label)
-            ax_l.plot(t, m['lacey'], label=label)
-        if len(measured) >= 3:
-            # From the three finest. Heights and powers; the Lacey index of
-            # 54 disks swings by up to 0.3 between outputs by chance, so it
-            # has no order.
-            spacings, values = zip(*measured[-3:])
-            fits = [observed_order(spacings, v) for v in zip(*values)][:-1]
 
-            def shown(value, fmt):
-                return 'none' if np.isnan(value) else fmt % value
-            rows.append(['order p'] + [''] * 4 +
-                        [shown(p, '%.2g') for p, _ in fits] + [''] * 3)
-            rows.append(['extrapolated'] + [''] * 4 +
-                        [shown(f, '%.4f') for _, f in fits[:-2]] +
-                        [shown(f, '%.0f') for _, f in fits[-2:]] + [''] * 3)
+    def header(self, first):
+        return ([first, 'from (code)', 'particles', 'steps', 'run time [s]'] +
+                ['mean height at %g s [m]' % t for t in self.heights_at] +
+                ['mean power, %g-%g s [W/m]' % self.stroke,
+                 'its fluid part [W/m]', 'Lacey at %g s' % self.final_time,
+                 'layering at %g s' % self.final_time, 'max overlap / R',
+                 'fluid volume change'])
+
+    def plot(self, runs, fname):
+        """Mean height, 0.05 s means of the power and Lacey index against
+        time of ``runs``, (label, measured) pairs."""
+        fig, (ax_h, ax_p, ax_l) = plt.subplots(3, 1, figsize=(6, 9),
+                                               sharex=True)
+        for label, measured in runs:
+            c = measured['curves']
+            ax_h.plot(c['t'], c['mean_up'], label=label)
+            ax_p.plot(c['power_t'], c['power'], label=label)
+            ax_l.plot(c['t'], c['lacey'], label=label)
         ax_h.set_ylabel("disks' mean height [m]")
         ax_p.set_ylabel('paddle power, 0.05 s means [W/m]')
         ax_l.set_ylabel('Lacey index')
         ax_l.set_xlabel('t [s]')
         ax_h.legend(fontsize=8)
         fig.tight_layout()
-        fig.savefig(self.output_path('resolution.png'), dpi=200)
+        fig.savefig(self.output_path(fname), dpi=200)
         plt.close(fig)
-        write_table(self.output_path('table.md'),
-                    ['D/dx', 'from (code)', 'particles', 'steps',
-                     'run time [s]'] +
-                    ['mean height at %g s [m]' % t for t in self.heights_at] +
-                    ['mean power, %g-%g s [W/m]' % self.stroke,
-                     'its fluid part [W/m]', 'Lacey at %g s' % self.final_time,
-                     'max overlap / R', 'fluid volume change'], rows)
+
+    def run(self):
+        from sph_dem.analysis import observed_order
+        self.make_output_dir()
+        rows, runs, measured = [], [], []
+        for n, case in zip(self.resolutions, self.cases):
+            res, source = self.completed(self.get_name(), 'd_dx_%d' % n,
+                                         case, dict(self.case, d_dx=n))
+            if res is None:
+                rows.append(['%d' % n, source] + [''] * 14)
+                continue
+            m = self.measure(res)
+            measured.append((1.0 / n, m['heights'] +
+                             [m['power'], m['fluid_power']]))
+            rows.append(['%d' % n, source] + self.row(res, m))
+            runs.append(('D/dx = %d' % n, m))
+        if len(measured) >= 3:
+            # From the three finest. Heights and powers; the Lacey and
+            # layering indices of 54 disks swing by up to 0.3 between
+            # outputs by chance, so they have no order.
+            spacings, values = zip(*measured[-3:])
+            fits = [observed_order(spacings, v) for v in zip(*values)]
+
+            def shown(value, fmt):
+                return 'none' if np.isnan(value) else fmt % value
+            rows.append(['order p'] + [''] * 4 +
+                        [shown(p, '%.2g') for p, _ in fits] + [''] * 4)
+            rows.append(['extrapolated'] + [''] * 4 +
+                        [shown(f, '%.4f') for _, f in fits[:-2]] +
+                        [shown(f, '%.0f') for _, f in fits[-2:]] + [''] * 4)
+        self.plot(runs, 'resolution.png')
+        write_table(self.output_path('table.md'), self.header('D/dx'), rows)
 
 
-
-class StirredTankSafeguard(PySPHProblem):
-    """The no-penetration safeguard at the disks and the paddle over a whole
-    study case: the study's proximity form against the surface form
-    (``--body-guard surface``), paddle at 3 m/s, density 1050, closed tank,
-    to 11 s. The proximity run is the study's ``paddle_rho_1050_v3`` (its
-    run or record; this problem does not run it); the surface run is this
-    problem's only case. A table of the study's summary numbers side by
-    side, and the disks' mean height, Lacey and layering indices against
-    time (``safeguard.png``)."""
-    case = dict(stirrer='paddle', speed=3, density=1050, lid=None)
-    study_case = 'paddle_rho_1050_v3'
-    surface_case = 'paddle_rho_1050_v3_surface'
+class StirredTankSafeguard(StirredTankResolution):
+    """The no-penetration safeguard at the disks and the paddle: the
+    resolution study's case at D/dx = 5 (the study's resolution) with the
+    study's proximity form, from :class:`StirredTankResolution`, against
+    the surface form (``--body-guard surface``), this problem's only case;
+    to 2 s, the columns' entry and the paddle's first stroke. The same
+    table and figure as the resolution study's, one row for each form."""
+    d_dx = 5
 
     def get_name(self):
         return 'stirred_tank_safeguard'
 
     def setup(self):
-        path = self.input_path(self.surface_case)
+        path = self.input_path('d_dx_%d_surface' % self.d_dx)
         self.cases = [Simulation(path, PY + 'stirred_tank_mixing.py',
-                                 job_info=JOB, body_guard='surface',
+                                 job_info=JOB, d_dx=self.d_dx,
+                                 tf=self.final_time, body_guard='surface',
                                  **self.case, **resume_if_stopped(path))]
 
     def run(self):
         self.make_output_dir()
-        study = Simulation(os.path.join(self.sim_dir, 'stirred_tank_study',
-                                        self.study_case), '')
-        forms = [('proximity (the study\'s)', 'stirred_tank_study',
-                  self.study_case, study, self.case),
-                 ('surface', self.get_name(), self.surface_case,
-                  self.cases[0], dict(self.case, body_guard='surface'))]
-        fig, axes = plt.subplots(3, 1, figsize=(6, 8), sharex=True)
-        rows = []
-        for label, problem, name, case, opts in forms:
-            res, source = record_or_results(problem, name, case, opts=opts,
-                                            since=StirredTankStudy.since)
-            if res is None or res['status'] != 'completed' or \
-                    source.startswith('outdated'):
-                rows.append([label, '%s, %s' % (source, res['status'])
-                             if res else 'not run'] + [''] * 8)
+        name = 'd_dx_%d' % self.d_dx
+        study = super().get_name()
+        proximity = Simulation(os.path.join(self.sim_dir, study, name), '')
+        opts = dict(self.case, d_dx=self.d_dx)
+        forms = [("proximity (the study's)", study, name, proximity, opts),
+                 ('surface', self.get_name(), name + '_surface',
+                  self.cases[0], dict(opts, body_guard='surface'))]
+        rows, runs = [], []
+        for label, problem, run_name, case, case_opts in forms:
+            res, source = self.completed(problem, run_name, case, case_opts)
+            if res is None:
+                rows.append([label, source] + [''] * 14)
                 continue
-            e, m = res['errors'], res['curves']['mixing']
-            rows.append([label, '%s (%s)' % (
-                source, short_version(res['code_version'])),
-                '%.0f' % res['run_time_s'],
-                '%.2f' % e['mean_lacey_last_quarter'],
-                '%.2f' % e['mean_layering_last_quarter'],
-                '%.2f' % e['final_suspended_fraction'],
-                '%.2f' % e['mean_resting_last_quarter'],
-                '%.0f' % e['mean_power_W'],
-                '%.2g' % e['largest_overlap_over_R'],
-                '%.2g' % e['fluid_volume_change_rel']])
-            for ax, key in zip(axes, ('mean_up', 'lacey', 'layering')):
-                ax.plot(m['t'], m[key], label=label)
-        for ax, label in zip(axes, ("disks' mean height [m]", 'Lacey index',
-                                    'layering index')):
-            ax.set_ylabel(label)
-        axes[-1].set_xlabel('t [s]')
-        axes[0].legend(fontsize=8)
-        fig.tight_layout()
-        fig.savefig(self.output_path('safeguard.png'), dpi=200)
-        plt.close(fig)
-        write_table(self.output_path('table.md'),
-                    ['safeguard', 'from (code)', 'run time [s]',
-                     'Lacey, last quarter', 'layering, last quarter',
-                     'off the floor at the end', 'at rest, last quarter',
-                     'mean power [W/m]', 'max overlap / R',
-                     'fluid volume change'], rows)
+            m = self.measure(res)
+            rows.append([label, source] + self.row(res, m))
+            runs.append((label, m))
+        self.plot(runs, 'safeguard.png')
+        write_table(self.output_path('table.md'), self.header('safeguard'),
+                    rows)
 
 PROBLEMS = [PoiseuilleProfile, PoiseuilleErrorVsRunTime, HydrostaticPressure,
             HydrostaticErrorVsRunTime, ChungOoiImpact, KharazObliqueImpact,

@@ -168,44 +168,51 @@ def test_impeller_records_from_before_the_raised_shaft_are_not_used(
     assert source('paddle_rho_1050_v3', 'ab0f119') == 'record'
 
 
-def test_resolution_study_finds_the_order_of_synthetic_runs(tmp_path,
-                                                            monkeypatch):
-    """``StirredTankResolution`` from made-up runs whose mean height
-    is 1 + 0.5 (dx/D)^2 and whose paddle power is 1000 + 2000 dx/D W/m
-    while the paddle moves (1-2 s): order 2 and limit 1 m, order 1 and
-    limit 1000 W/m."""
+def synthetic_paddle_run(path, n, guard=None):
+    """A made-up completed run of the resolution study's case at D/dx = n:
+    mean height 1 + 0.5 (dx/D)^2, paddle power 1000 + 2000 dx/D W/m while
+    the paddle moves (1-2 s), Lacey index 0.5 and layering 0.25 + 0.1 n."""
     import os
     import subprocess
+    head = subprocess.run(['git', 'rev-parse', 'HEAD'], cwd=ROOT,
+                          capture_output=True, text=True).stdout.strip()
+    t = [0.1 * k for k in range(21)]
+    h = 1.0 / n
+    power = [1000 + 2000 * h if 1.0 <= s <= 2.0 else 0.0 for s in t]
+    res = {'status': 'completed', 'code_version': head,
+           'n_particles': 100 * n, 'n_steps': 10 * n, 'run_time_s': n,
+           'parameters': dict(stirrer='paddle', speed=3.0, density=1050.0,
+                              lid=True, final_time=2.0, d_dx=float(n),
+                              body_guard=guard),
+           'errors': {'largest_overlap_over_R': 0.0,
+                      'fluid_volume_change_rel': 0.001},
+           'curves': {
+               'mixing': {'t': t, 'mean_up': [1 + 0.5 * h ** 2] * 21,
+                          'lacey': [0.5] * 21,
+                          'layering': [0.25 + 0.1 * n] * 21},
+               'stirrer': {'t': t, 'power': power,
+                           'F_fluid': [[-p, 0, 0] for p in power],
+                           'T_fluid': [[0, 0, 0]] * 21,
+                           'v': [[1, 0, 0]] * 21,
+                           'omega': [[0, 0, 0]] * 21}}}
+    os.makedirs(path, exist_ok=True)
+    with open(os.path.join(path, 'results.json'), 'w') as f:
+        json.dump(res, f)
+
+
+def test_resolution_study_finds_the_order_of_synthetic_runs(tmp_path,
+                                                            monkeypatch):
+    """``StirredTankResolution`` from made-up runs (synthetic_paddle_run):
+    order 2 and limit 1 m for the heights, order 1 and limit 1000 W/m for
+    the power."""
     sys.path.insert(0, ROOT)
     import automate
     monkeypatch.setattr(automate, 'RECORD_DIR', str(tmp_path / 'records'))
-    head = subprocess.run(['git', 'rev-parse', 'HEAD'], cwd=ROOT,
-                          capture_output=True, text=True).stdout.strip()
     problem = automate.StirredTankResolution(str(tmp_path / 'outputs'),
                                              str(tmp_path / 'figures'))
     problem.setup()
-    t = [0.1 * k for k in range(21)]
     for n, case in zip(problem.resolutions, problem.cases):
-        h = 1.0 / n
-        power = [1000 + 2000 * h if 1.0 <= s <= 2.0 else 0.0 for s in t]
-        res = {'status': 'completed', 'code_version': head,
-               'n_particles': 100 * n, 'n_steps': 10 * n, 'run_time_s': n,
-               'parameters': dict(stirrer='paddle', speed=3.0,
-                                  density=1050.0, lid=True, final_time=2.0,
-                                  d_dx=float(n)),
-               'errors': {'largest_overlap_over_R': 0.0,
-                          'fluid_volume_change_rel': 0.001},
-               'curves': {
-                   'mixing': {'t': t, 'mean_up': [1 + 0.5 * h ** 2] * 21,
-                              'lacey': [0.5] * 21},
-                   'stirrer': {'t': t, 'power': power,
-                               'F_fluid': [[-p, 0, 0] for p in power],
-                               'T_fluid': [[0, 0, 0]] * 21,
-                               'v': [[1, 0, 0]] * 21,
-                               'omega': [[0, 0, 0]] * 21}}}
-        os.makedirs(case.input_path())
-        with open(case.input_path('results.json'), 'w') as f:
-            json.dump(res, f)
+        synthetic_paddle_run(case.input_path(), n)
     problem.run()
     rows = (tmp_path / 'figures' / 'stirred_tank_resolution' /
             'table.md').read_text().splitlines()
@@ -214,58 +221,43 @@ def test_resolution_study_finds_the_order_of_synthetic_runs(tmp_path,
     assert order[0] == '| order p' and limit[0] == '| extrapolated'
     assert order[5:12] == ['2'] * 5 + ['1', '1']
     assert limit[5:10] == ['1.0000'] * 5 and limit[10:12] == ['1000'] * 2
+    assert rows[3].split(' | ')[12:14] == ['0.50', '0.75']
     assert (tmp_path / 'records' / 'stirred_tank_resolution' /
             'd_dx_6.json').exists()
 
 
 def test_safeguard_comparison_reads_the_study_run_and_its_own(tmp_path,
                                                              monkeypatch):
-    """``StirredTankSafeguard`` puts the study's proximity case and its own
-    surface case side by side, and leaves out a surface run made without
-    ``--body-guard surface``."""
+    """``StirredTankSafeguard`` puts the resolution study's D/dx = 5 run
+    (proximity) beside its own surface run, and leaves out a surface run
+    made without ``--body-guard surface``."""
     import os
-    import subprocess
     sys.path.insert(0, ROOT)
     import automate
     monkeypatch.setattr(automate, 'RECORD_DIR', str(tmp_path / 'records'))
-    head = subprocess.run(['git', 'rev-parse', 'HEAD'], cwd=ROOT,
-                          capture_output=True, text=True).stdout.strip()
     problem = automate.StirredTankSafeguard(str(tmp_path / 'outputs'),
                                             str(tmp_path / 'figures'))
     problem.setup()
-
-    def write_run(path, lacey, guard):
-        params = dict(stirrer='paddle', speed=3.0, density=1050.0, lid=True,
-                      body_guard=guard)
-        errors = dict(mean_lacey_last_quarter=lacey,
-                      mean_layering_last_quarter=0.25,
-                      final_suspended_fraction=0.5,
-                      mean_resting_last_quarter=0.125,
-                      mean_power_W=1234.4, largest_overlap_over_R=0.0,
-                      fluid_volume_change_rel=0.002)
-        t = [0.0, 5.5, 11.0]
-        res = {'status': 'completed', 'code_version': head, 'run_time_s': 99,
-               'parameters': params, 'errors': errors, 'curves': {
-                   'mixing': {'t': t, 'mean_up': [1.0] * 3,
-                              'lacey': [lacey] * 3, 'layering': [0.25] * 3},
-                   'stirrer': {'t': t, 'power': [0.0] * 3}}}
-        os.makedirs(path, exist_ok=True)
-        with open(os.path.join(path, 'results.json'), 'w') as f:
-            json.dump(res, f)
-
-    write_run(str(tmp_path / 'outputs' / 'stirred_tank_study' /
-                  'paddle_rho_1050_v3'), 1.11, None)
-    write_run(problem.cases[0].input_path(), 0.97, 'surface')
+    synthetic_paddle_run(str(tmp_path / 'outputs' / 'stirred_tank_resolution'
+                             / 'd_dx_5'), 5)
+    surface = problem.cases[0].input_path()
+    synthetic_paddle_run(surface, 10, guard='surface')
+    # Made with D/dx = 10 it is not the case: left out.
     problem.run()
     table = tmp_path / 'figures' / 'stirred_tank_safeguard' / 'table.md'
-    rows = [r.split(' | ') for r in table.read_text().splitlines()[2:]]
-    assert [r[3] for r in rows] == ['1.11', '0.97']
-    assert rows[1][4:9] == ['0.25', '0.50', '0.12', '1234', '0']
+
+    def rows():
+        return [r.split(' | ') for r in table.read_text().splitlines()[2:]]
+    assert rows()[0][0] == "| proximity (the study's)"
+    assert rows()[0][5] == '1.0200' and rows()[0][12:14] == ['0.50', '0.75']
+    assert rows()[1][1].startswith('outdated run')
+    synthetic_paddle_run(surface, 5, guard='surface')
+    problem.run()
+    assert rows()[1][:3] == ['| surface', 'run (%s)' % automate.short_version(
+        json.load(open(os.path.join(surface, 'results.json')))[
+            'code_version']), '500']
     assert (tmp_path / 'figures' / 'stirred_tank_safeguard' /
             'safeguard.png').exists()
-
-    # A run of the surface case made with the proximity form is not used.
-    write_run(problem.cases[0].input_path(), 0.97, None)
+    synthetic_paddle_run(surface, 5)
     problem.run()
-    rows = [r.split(' | ') for r in table.read_text().splitlines()[2:]]
-    assert rows[1][1] == 'outdated run, completed'
+    assert rows()[1][1].startswith('outdated run')
