@@ -920,6 +920,7 @@ class StirredTankResolution(PySPHProblem):
                                for k in filled]))
 
     def row(self, res, measured):
+        """A completed run's table entries after its name and source."""
         e = res['errors']
         return ([res['n_particles'], res['n_steps'],
                  '%.0f' % res['run_time_s']] +
@@ -930,6 +931,7 @@ class StirredTankResolution(PySPHProblem):
                  '%.2g' % e['fluid_volume_change_rel']])
 
     def header(self, first):
+        """The table's header, its first column named ``first``."""
         return ([first, 'from (code)', 'particles', 'steps', 'run time [s]'] +
                 ['mean height at %g s [m]' % t for t in self.heights_at] +
                 ['mean power, %g-%g s [W/m]' % self.stroke,
