@@ -993,41 +993,48 @@ class StirredTankResolution(PySPHProblem):
 
 class StirredTankSafeguard(StirredTankResolution):
     """The no-penetration safeguard at the disks and the paddle: the
-    resolution study's case at D/dx = 5 (the study's resolution) with the
-    study's proximity form, from :class:`StirredTankResolution`, against
-    the surface form (``--body-guard surface``), this problem's only case;
-    to 2 s, the columns' entry and the paddle's first stroke. The same
-    table and figure as the resolution study's, one row for each form."""
-    d_dx = 5
+    resolution study's case at D/dx = 5 (the study's resolution) and 6 with
+    the study's proximity form, from :class:`StirredTankResolution`, against
+    the surface form (``--body-guard surface``), this problem's cases; to
+    2 s, the columns' entry and the paddle's first stroke. The same table
+    and figure as the resolution study's, one row for each form and
+    resolution."""
+    resolutions = (5, 6)
 
     def get_name(self):
         return 'stirred_tank_safeguard'
 
     def setup(self):
-        path = self.input_path('d_dx_%d_surface' % self.d_dx)
+        paths = [self.input_path('d_dx_%d_surface' % n)
+                 for n in self.resolutions]
         self.cases = [Simulation(path, PY + 'stirred_tank_mixing.py',
-                                 job_info=JOB, d_dx=self.d_dx,
-                                 tf=self.final_time, body_guard='surface',
-                                 **self.case, **resume_if_stopped(path))]
+                                 job_info=JOB, d_dx=n, tf=self.final_time,
+                                 body_guard='surface', **self.case,
+                                 **resume_if_stopped(path))
+                      for n, path in zip(self.resolutions, paths)]
 
     def run(self):
         self.make_output_dir()
-        name = 'd_dx_%d' % self.d_dx
         study = super().get_name()
-        proximity = Simulation(os.path.join(self.sim_dir, study, name), '')
-        opts = dict(self.case, d_dx=self.d_dx)
-        forms = [("proximity (the study's)", study, name, proximity, opts),
-                 ('surface', self.get_name(), name + '_surface',
-                  self.cases[0], dict(opts, body_guard='surface'))]
         rows, runs = [], []
-        for label, problem, run_name, case, case_opts in forms:
-            res, source = self.completed(problem, run_name, case, case_opts)
-            if res is None:
-                rows.append([label, source] + [''] * 14)
-                continue
-            m = self.measure(res)
-            rows.append([label, source] + self.row(res, m))
-            runs.append((label, m))
+        for n, surface in zip(self.resolutions, self.cases):
+            name, opts = 'd_dx_%d' % n, dict(self.case, d_dx=n)
+            proximity = Simulation(os.path.join(self.sim_dir, study, name),
+                                   '')
+            for label, problem, run_name, case, case_opts in [
+                    ("proximity (the study's), D/dx = %d" % n, study, name,
+                     proximity, opts),
+                    ('surface, D/dx = %d' % n, self.get_name(),
+                     name + '_surface', surface,
+                     dict(opts, body_guard='surface'))]:
+                res, source = self.completed(problem, run_name, case,
+                                             case_opts)
+                if res is None:
+                    rows.append([label, source] + [''] * 14)
+                    continue
+                m = self.measure(res)
+                rows.append([label, source] + self.row(res, m))
+                runs.append((label, m))
         self.plot(runs, 'safeguard.png')
         write_table(self.output_path('table.md'), self.header('safeguard'),
                     rows)

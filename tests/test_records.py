@@ -230,7 +230,7 @@ def test_safeguard_comparison_reads_the_study_run_and_its_own(tmp_path,
                                                              monkeypatch):
     """``StirredTankSafeguard`` puts the resolution study's D/dx = 5 run
     (proximity) beside its own surface run, and leaves out a surface run
-    made without ``--body-guard surface``."""
+    made without ``--body-guard surface`` or at another resolution."""
     import os
     sys.path.insert(0, ROOT)
     import automate
@@ -238,24 +238,25 @@ def test_safeguard_comparison_reads_the_study_run_and_its_own(tmp_path,
     problem = automate.StirredTankSafeguard(str(tmp_path / 'outputs'),
                                             str(tmp_path / 'figures'))
     problem.setup()
+    assert problem.resolutions[0] == 5
     synthetic_paddle_run(str(tmp_path / 'outputs' / 'stirred_tank_resolution'
                              / 'd_dx_5'), 5)
     surface = problem.cases[0].input_path()
     synthetic_paddle_run(surface, 10, guard='surface')
-    # Made with D/dx = 10 it is not the case: left out.
     problem.run()
     table = tmp_path / 'figures' / 'stirred_tank_safeguard' / 'table.md'
 
     def rows():
         return [r.split(' | ') for r in table.read_text().splitlines()[2:]]
-    assert rows()[0][0] == "| proximity (the study's)"
+    assert rows()[0][0] == "| proximity (the study's), D/dx = 5"
     assert rows()[0][5] == '1.0200' and rows()[0][12:14] == ['0.50', '0.75']
     assert rows()[1][1].startswith('outdated run')
+    assert [r[1] for r in rows()[2:]] == ['not run'] * 2
     synthetic_paddle_run(surface, 5, guard='surface')
     problem.run()
-    assert rows()[1][:3] == ['| surface', 'run (%s)' % automate.short_version(
-        json.load(open(os.path.join(surface, 'results.json')))[
-            'code_version']), '500']
+    assert rows()[1][:3] == ['| surface, D/dx = 5', 'run (%s)' % (
+        automate.short_version(json.load(open(os.path.join(
+            surface, 'results.json')))['code_version'])), '500']
     assert (tmp_path / 'figures' / 'stirred_tank_safeguard' /
             'safeguard.png').exists()
     synthetic_paddle_run(surface, 5)
