@@ -1039,6 +1039,7 @@ class StirredTankSafeguard(StirredTankResolution):
         write_table(self.output_path('table.md'), self.header('safeguard'),
                     rows)
 
+
 PROBLEMS = [PoiseuilleProfile, PoiseuilleErrorVsRunTime, HydrostaticPressure,
             HydrostaticErrorVsRunTime, ChungOoiImpact, KharazObliqueImpact,
             DEMStability, CylinderWaterEntry, SettlingCylinder,
