@@ -919,6 +919,21 @@ class StirredTankResolution(PySPHProblem):
                         power=[power[early][which == k].mean()
                                for k in filled]))
 
+    def tabulate(self, rows, runs, label, problem, name, case, opts,
+                 legend=None):
+        """Adds a run's table row to ``rows`` and, where it completed, its
+        curves to ``runs`` (named ``legend``, by default ``label``);
+        returns its measurements, or None."""
+        res, source = self.completed(problem, name, case, opts)
+        if res is None:
+            rows.append([label, source] +
+                        [''] * (len(self.header(label)) - 2))
+            return None
+        measured = self.measure(res)
+        rows.append([label, source] + self.row(res, measured))
+        runs.append((legend or label, measured))
+        return measured
+
     def row(self, res, measured):
         """A completed run's table entries after its name and source."""
         e = res['errors']
@@ -963,16 +978,12 @@ class StirredTankResolution(PySPHProblem):
         self.make_output_dir()
         rows, runs, measured = [], [], []
         for n, case in zip(self.resolutions, self.cases):
-            res, source = self.completed(self.get_name(), 'd_dx_%d' % n,
-                                         case, dict(self.case, d_dx=n))
-            if res is None:
-                rows.append(['%d' % n, source] + [''] * 14)
-                continue
-            m = self.measure(res)
-            measured.append((1.0 / n, m['heights'] +
-                             [m['power'], m['fluid_power']]))
-            rows.append(['%d' % n, source] + self.row(res, m))
-            runs.append(('D/dx = %d' % n, m))
+            m = self.tabulate(rows, runs, '%d' % n, self.get_name(),
+                              'd_dx_%d' % n, case, dict(self.case, d_dx=n),
+                              legend='D/dx = %d' % n)
+            if m is not None:
+                measured.append((1.0 / n, m['heights'] +
+                                 [m['power'], m['fluid_power']]))
         if len(measured) >= 3:
             # From the three finest. Heights and powers; the Lacey and
             # layering indices of 54 disks swing by up to 0.3 between
@@ -1027,14 +1038,8 @@ class StirredTankSafeguard(StirredTankResolution):
                     ('surface, D/dx = %d' % n, self.get_name(),
                      name + '_surface', surface,
                      dict(opts, body_guard='surface'))]:
-                res, source = self.completed(problem, run_name, case,
-                                             case_opts)
-                if res is None:
-                    rows.append([label, source] + [''] * 14)
-                    continue
-                m = self.measure(res)
-                rows.append([label, source] + self.row(res, m))
-                runs.append((label, m))
+                self.tabulate(rows, runs, label, problem, run_name, case,
+                              case_opts)
         self.plot(runs, 'safeguard.png')
         write_table(self.output_path('table.md'), self.header('safeguard'),
                     rows)
