@@ -43,6 +43,9 @@ def lacey_index(positions, is_a, lo, hi, cells):
     a = np.bincount(cell, weights=is_a.astype(float), minlength=n.size)
     occupied = n > 0
     n, a = n[occupied], a[occupied]
+    if np.all(n == 1):
+        raise ValueError('lacey_index: every occupied cell holds one '
+                         'particle, so the index is 0/0; use fewer cells.')
     variance = np.sum(n * (a / n - p) ** 2) / n.sum()
     s0 = p * (1.0 - p)
     sr = s0 / n.mean()

@@ -45,6 +45,13 @@ def test_lacey_needs_both_populations():
         lacey_index(np.zeros((3, 2)), [True] * 3, [0, 0], [1, 1], 2)
 
 
+def test_lacey_refuses_cells_of_one_particle():
+    # Four particles, each alone in its cell: S_R^2 = S_0^2, the index 0/0.
+    x = np.array([[0.25, 0.25], [0.75, 0.25], [0.25, 0.75], [0.75, 0.75]])
+    with pytest.raises(ValueError, match='fewer cells'):
+        lacey_index(x, [True, False, True, False], [0, 0], [1, 1], 2)
+
+
 def test_dispersion_suspension_and_segregation():
     x = np.array([[0.0, 0.1], [2.0, 0.1], [0.0, 1.0], [2.0, 1.0]])
     std, mean = dispersion(x)
