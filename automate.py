@@ -21,8 +21,10 @@ matplotlib.use('Agg')
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from automan.api import Automator, PySPHProblem, Simulation  # noqa: E402
+from automan.automation import PySPHTask  # noqa: E402
 
-from sph_dem.analysis import convergence_order  # noqa: E402
+from sph_dem.analysis import convergence_order, git_version  # noqa: E402
+from sph_dem.checkpoint import live_run  # noqa: E402
 
 JOB = dict(n_core=1, n_thread=1)
 PY = 'python examples/'
@@ -71,9 +73,9 @@ def record_or_results(problem, name, case, thin=('stirrer', 'mixing'),
     'run' or 'record', or ``(None, None)`` when the case has neither. A
     run or record made with options other than the case's ``opts`` (the
     study's design changed since), or by code older than the commit
-    ``since`` (a change of the model, :func:`made_since`), is neither kept
-    nor used: ``(results, 'outdated run')`` or ``(results, 'outdated
-    record')``.
+    ``since`` (a change of the model, :func:`made_since`; every part of a
+    resumed run, its ``code_versions``), is neither kept nor used:
+    ``(results, 'outdated run')`` or ``(results, 'outdated record')``.
     """
     record = os.path.join(RECORD_DIR, problem, name + '.json')
     if os.path.exists(case.input_path('results.json')):
@@ -84,8 +86,9 @@ def record_or_results(problem, name, case, thin=('stirrer', 'mixing'),
     else:
         return None, None
     if (opts is not None and not same_options(res, opts)) or (
-            since is not None and not made_since(res.get('code_version'),
-                                                 since)):
+            since is not None and not all(
+                made_since(v, since) for v in res.get('code_versions') or
+                [res.get('code_version')])):
         return res, 'outdated ' + source
     if source == 'run' and res['status'] == 'completed':
         kept = dict(res, curves={
@@ -112,10 +115,47 @@ def resume_if_stopped(path):
     down) and has not completed since: automan runs it again, and it goes on
     from its last output instead of from the start (:mod:`sph_dem.
     checkpoint`). A case that stopped on a check has ``results.json`` and is
-    not resumed."""
+    not resumed (a fresh start removes the results of an earlier run in the
+    same directory, so they are always this run's)."""
     stopped = os.path.exists(os.path.join(path, 'checkpoint.pkl')) and \
         not os.path.exists(os.path.join(path, 'results.json'))
     return {'resume': None} if stopped else {}
+
+
+class CaseTask(PySPHTask):
+    """automan's task of one long case, which also counts as done:
+
+    - a case that is running in another process (its ``run.pid``,
+      :func:`sph_dem.checkpoint.claim_output_dir`): started again, it would
+      remove that run's newer outputs;
+    - a case that stopped on a check (``results.json`` says ``unstable``)
+      with the code that runs now: run again, it would stop again, hours
+      later. Once the code has changed, it is run again from the start.
+    """
+
+    def _is_done(self):
+        pid = live_run(self.output_dir)
+        if pid is not None:
+            print('automate: %s is running (process %d); not started again.'
+                  % (self.output_dir, pid))
+            return True
+        path = os.path.join(self.output_dir, 'results.json')
+        if os.path.exists(path):
+            with open(path) as f:
+                res = json.load(f)
+            if res.get('status') == 'unstable' and \
+                    res.get('code_version') == git_version():
+                print('automate: %s stopped on a check with this code (%s); '
+                      'not run again until the code changes.'
+                      % (self.output_dir, res.get('message', '')))
+                return True
+        return super()._is_done()
+
+
+class ResumableProblem(PySPHProblem):
+    """A problem whose cases run for hours, checkpoint and resume
+    (:func:`resume_if_stopped`, :class:`CaseTask`)."""
+    task_cls = CaseTask
 
 
 def write_table(path, header, rows):
@@ -515,7 +555,7 @@ class DEMStability(PySPHProblem):
             json.dump(summary, f, indent=1)
 
 
-class CylinderWaterEntry(PySPHProblem):
+class CylinderWaterEntry(ResumableProblem):
     """Paper Fig. 13: Greenhow & Lin cylinder entry, densities 500 and
     1000, D/dx = 20, 50, 80: penetration curves with the references, and the
     RMS error (experiment, BEM) against run time."""
@@ -578,7 +618,7 @@ class CylinderWaterEntry(PySPHProblem):
                           self.resolutions.index(n)]
 
 
-class ExampleRuns(PySPHProblem):
+class ExampleRuns(ResumableProblem):
     """Runs of one example with the given options; copies each run's
     figures into the problem's output directory and tabulates the named
     errors of every run."""
@@ -703,7 +743,7 @@ class StirredTank3D(ExampleRuns):
     figures = ('mixing.png', 'mixing.gif', 'snapshot_3.00s.png')
 
 
-class StirredTankStudy(PySPHProblem):
+class StirredTankStudy(ResumableProblem):
     """Paper sections 6.6-6.7: the stirred-tank mixing study. Particle
     density (1050, 1500, 2500 and a mixed 1050/2500 population), size
     (radius ratio 1.2 between the blocks) and stirrer speed (1, 3, 5 m/s),
@@ -856,7 +896,7 @@ class StirredTankStudy(PySPHProblem):
         plt.close(fig)
 
 
-class StirredTankResolution(PySPHProblem):
+class StirredTankResolution(ResumableProblem):
     """Resolution study of the stirred tank: the study's paddle case at 3 m/s,
     density 1050, closed tank (``paddle_rho_1050_v3``) at D/dx = 4 to 8, to
     2 s: the columns' entry (0.4-1 s) and the paddle's first stroke (from 1

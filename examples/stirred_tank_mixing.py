@@ -124,6 +124,16 @@ class StirredTankMixing(StirredTankApplication):
         require_positive('--size-ratio', o.size_ratio)
         self.consume_stirred_tank_options()
         self.dx = D / o.d_dx
+        # The upper blocks' disks at least two spacings across, and those
+        # blocks a gap apart from column to column: 6 D - 2 (3 r1 + gap)
+        # >= gap, so r1 <= D - gap / 2.
+        low, high = 2.0 / o.d_dx, 2.0 - self.gap() / D
+        if not low <= o.size_ratio <= high:
+            raise ValueError(
+                '--size-ratio must be from %.3g (disks two spacings across) '
+                'to %.3g (the upper blocks of neighbouring columns a gap '
+                'apart) at --d-dx %g, got %g.' % (low, high, o.d_dx,
+                                                  o.size_ratio))
         v_max = max(o.speed, np.sqrt(2 * G * 8 * D))
         if o.c0 is not None:
             require_positive('--c0', o.c0)

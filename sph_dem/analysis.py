@@ -109,7 +109,9 @@ def _jsonable(value):
 
 def run_summary(output_dir, info_fname, fname=None):
     """Particle count, step count and solve wall time of a finished run
-    (over all its parts, when it was resumed at the times ``resumed_at``)."""
+    (over all its parts, when it was resumed at the times ``resumed_at``),
+    and the code of each part (``code_versions``; empty for a run from
+    before they were kept)."""
     files = output_files(output_dir, fname)
     arrays, solver_data = load_output(files[-1])
     n_particles = int(sum(pa.get_number_of_particles()
@@ -121,7 +123,8 @@ def run_summary(output_dir, info_fname, fname=None):
             'dt': float(solver_data['dt']),
             'run_time_s': float(info.get('cpu_time', 0.0)),
             'completed': bool(info.get('completed', False)),
-            'resumed_at': info.get('resumed_at', [])}
+            'resumed_at': info.get('resumed_at', []),
+            'code_versions': info.get('code_versions', [])}
 
 
 def git_version():

@@ -20,9 +20,12 @@ Adds to PySPH's ``Application`` what every example needs:
 - in an example that calls :meth:`~SPHDEMApplication.add_resume_option`, a
   checkpoint (:mod:`sph_dem.checkpoint`) after each output, and
   ``--resume`` to continue a run that was stopped (a session ended, the
-  machine went down) from it.
+  machine went down) from it; such a run holds its output directory while
+  it goes (``run.pid``), and results.json names the code of each of its
+  parts (``code_versions``: the start, then each resume).
 """
 
+import atexit
 import os
 import time
 
@@ -34,7 +37,8 @@ from pysph.solver.application import Application  # noqa: E402
 
 from .analysis import (BodyHistory, git_version, read_results,  # noqa: E402
                        run_summary, write_results)
-from .checkpoint import (check_same_options, read_checkpoint,  # noqa: E402
+from .checkpoint import (check_same_options,  # noqa: E402
+                         claim_output_dir, read_checkpoint,
                          remove_outputs_after, restore_checkpoint,
                          write_checkpoint)
 from .validation import SimulationUnstable  # noqa: E402
@@ -55,10 +59,14 @@ class SPHDEMApplication(Application):
                            'print_log', 'max_steps', 'openmp', 'with_openmp',
                            'omp_schedule', 'profile', 'suppress_warnings',
                            'post_process', 'output_dir')
+    # What a run writes besides PySPH's outputs and its checkpoint; a fresh
+    # start removes those of an earlier run in the same directory.
+    RUN_RECORDS = ('results.json', 'bodies.npz', 'history.npz')
 
     def initialize(self):
         self.cache_nnps = True
         self.resumed_at = []
+        self.earlier_code_versions = []
         self._checkpoint_count = None
         self._run_time_before = 0.0
         self._start = None
@@ -101,10 +109,13 @@ class SPHDEMApplication(Application):
         return objects
 
     def _create_particles(self, particle_factory, *args, **kw):
-        """The scene from ``create_particles``; resumed, the checkpoint
-        then copied into it (before the neighbour search is built), and the
-        outputs written after it removed. A fresh start removes the outputs
-        and checkpoint of an earlier run in the same directory."""
+        """The scene from ``create_particles``, once this run holds the
+        output directory; resumed, the checkpoint then copied into it
+        (before the neighbour search is built), and the outputs written
+        after it removed. A fresh start removes the outputs, records and
+        checkpoint of an earlier run in the same directory."""
+        if self.checkpointing:
+            atexit.register(claim_output_dir(self.output_dir, self.fname))
         super()._create_particles(particle_factory, *args, **kw)
         if not self.checkpointing:
             return
@@ -120,10 +131,15 @@ class SPHDEMApplication(Application):
             self._checkpoint_count = self.solver.count
             self._run_time_before = data['run_time_s']
             self.resumed_at = data['resumed_at'] + [self.solver.t]
+            # Checkpoints written before they named the code: unknown.
+            self.earlier_code_versions = data.get(
+                'code_versions', ['unknown'] * len(self.resumed_at))
             print('sph_dem: resuming at t = %.6g s, step %d.'
                   % (self.solver.t, self.solver.count))
-        elif os.path.exists(self.checkpoint_file):
-            os.remove(self.checkpoint_file)
+        else:
+            for name in ('checkpoint.pkl',) + self.RUN_RECORDS:
+                if os.path.exists(os.path.join(self.output_dir, name)):
+                    os.remove(os.path.join(self.output_dir, name))
         stale = remove_outputs_after(self.output_dir, self.fname,
                                      self.solver.count if self.resumed_at
                                      else -1)
@@ -137,6 +153,14 @@ class SPHDEMApplication(Application):
         do)."""
         self._start = time.perf_counter()
         super().solve()
+
+    @property
+    def code_versions(self):
+        """The code of each part of the run: its start, then each resume
+        (:func:`~sph_dem.analysis.git_version`; None where a caller solves
+        without :meth:`run`)."""
+        return self.earlier_code_versions + [getattr(self, 'code_version',
+                                                     None)]
 
     def run_time(self):
         """Wall time of the solve so far, over all resumed parts."""
@@ -156,7 +180,8 @@ class SPHDEMApplication(Application):
                              parameters=self.parameters(),
                              scheme=self.scheme_settings(),
                              run_time_s=self.run_time(),
-                             resumed_at=self.resumed_at)
+                             resumed_at=self.resumed_at,
+                             code_versions=self.code_versions)
             self._checkpoint_count = solver.count
 
     def post_step(self, solver):
@@ -213,7 +238,8 @@ class SPHDEMApplication(Application):
             self._save_body_history()
             self._write_info(self.info_filename, completed=False,
                              cpu_time=self.run_time(),
-                             resumed_at=self.resumed_at)
+                             resumed_at=self.resumed_at,
+                             code_versions=self.code_versions)
             write_results(self.output_dir, self.case, self.parameters(),
                           self._summary(), errors={}, curves={},
                           status='unstable', message=str(exc),
@@ -222,7 +248,8 @@ class SPHDEMApplication(Application):
             raise SystemExit('sph_dem: run stopped: %s Outputs so far are in '
                              '%s' % (exc, self.output_dir))
         self._write_info(self.info_filename, completed=True,
-                         cpu_time=self.run_time(), resumed_at=self.resumed_at)
+                         cpu_time=self.run_time(), resumed_at=self.resumed_at,
+                         code_versions=self.code_versions)
         self._save_body_history()
         self.post_process(self.info_filename)
 
@@ -298,6 +325,7 @@ class StirredTankApplication(SPHDEMApplication):
 
     RESUME_FREE_OPTIONS = SPHDEMApplication.RESUME_FREE_OPTIONS + (
         'snapshots',)
+    RUN_RECORDS = SPHDEMApplication.RUN_RECORDS + ('stirrer.npz',)
     VOLUME_BOUND = 0.01
     MAX_OVERLAP = 0.01
     # The study's materials: particles E = 1e9 Pa, nu = 0.23, mu = 0.5;
@@ -340,6 +368,10 @@ class StirredTankApplication(SPHDEMApplication):
         require_positive('--density', o.density)
         require_positive('--hdx', o.hdx)
         require_positive('--max-overlap', o.max_overlap)
+        if o.n_frames < 1:
+            raise ValueError('--n-frames must be at least 1 (outputs, and '
+                             'checkpoints, during the run), got %d.'
+                             % o.n_frames)
         self.snapshot_times = None
         if o.snapshots is not None:
             try:
@@ -357,7 +389,8 @@ class StirredTankApplication(SPHDEMApplication):
             self.rho = tuple(float(r) for r in o.densities.split(','))
         except ValueError:
             self.rho = ()
-        if len(self.rho) != 2 or min(self.rho) <= 0:
+        if len(self.rho) != 2 or not all(np.isfinite(r) and r > 0
+                                         for r in self.rho):
             raise ValueError('--densities must be two positive numbers, e.g. '
                              '1050,2500, got %r.' % o.densities)
 

@@ -21,8 +21,14 @@ given, the attributes named in its ``checkpoint_state``. The scene is built
 again from the same options (so that every object exists and refers to the
 right arrays), then the checkpoint is copied into it; a resumed run is then
 bit-identical to the continuous one (``tests/test_checkpoint.py``). A
-periodic scene is not supported: its ghost copies are counted in the
-arrays saved, and a new scene has none yet.
+periodic scene is not supported: its arrays hold ghost copies between
+steps, which a new scene does not have yet; a checkpoint of one is refused
+when it is written.
+
+A long run also claims its output directory (:func:`claim_output_dir`):
+a second run started in it, by hand or by ``automate.py`` while the first
+is still going, would remove the first one's newer outputs and both would
+write the same checkpoint.
 """
 
 import os
@@ -47,7 +53,13 @@ def restore_object_state(obj, state):
 
 
 def array_state(pa):
-    """Copies of all properties and constants of a particle array."""
+    """Copies of all properties and constants of a particle array, which
+    must hold no ghost copies (a periodic scene)."""
+    if pa.num_real_particles != pa.get_number_of_particles():
+        raise ValueError(
+            'checkpoint: array %r holds %d ghost copies (a periodic scene), '
+            'which checkpoints do not support; run it without --resume.'
+            % (pa.name, pa.get_number_of_particles() - pa.num_real_particles))
     return {'n': pa.get_number_of_particles(),
             'properties': {k: pa.get(k).copy() for k in pa.properties},
             'constants': {k: pa.get(k).copy() for k in pa.constants}}
@@ -157,3 +169,52 @@ def remove_outputs_after(output_dir, fname, count):
         os.remove(f)
     return [os.path.basename(f) for f in stale]
 
+
+
+RUN_PID = 'run.pid'
+
+
+def live_run(output_dir):
+    """The process id of a run that is going on in ``output_dir`` (its
+    ``run.pid`` names a live process of the same script), or None."""
+    try:
+        with open(os.path.join(output_dir, RUN_PID)) as f:
+            pid, script = f.read().split('\n')[:2]
+        pid = int(pid)
+    except (OSError, ValueError):
+        return None
+    if pid == os.getpid():
+        return pid
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return None
+    except PermissionError:     # alive, another user's
+        pass
+    try:    # a process id reused since (the machine started again)
+        with open('/proc/%d/cmdline' % pid, 'rb') as f:
+            if script.encode() not in f.read():
+                return None
+    except OSError:
+        pass
+    return pid
+
+
+def claim_output_dir(output_dir, script):
+    """Name this process (running ``script``) in ``output_dir``'s
+    ``run.pid``, or refuse when another live run holds it. Returns a
+    function that gives the directory back."""
+    pid = live_run(output_dir)
+    if pid is not None and pid != os.getpid():
+        raise ValueError(
+            'the output directory %s is in use by a run that is still going '
+            '(process %d); wait for it, stop it, or give another -d.'
+            % (output_dir, pid))
+    path = os.path.join(output_dir, RUN_PID)
+    with open(path, 'w') as f:
+        f.write('%d\n%s\n' % (os.getpid(), script))
+
+    def release():
+        if live_run(output_dir) == os.getpid():
+            os.remove(path)
+    return release

@@ -117,10 +117,12 @@ def test_stirred_tank_resumed_run_is_bit_identical(tmp_path):
     from its checkpoint at the 0.01 s output: the same particles at the end,
     the same mixing and stirrer records; the output the stopped part wrote
     after its checkpoint is removed, as are those of an earlier run in the
-    same directory, and the resume is recorded."""
+    same directory, with its records, and the resume is recorded with the
+    code of each part."""
     from conftest import load_example
 
-    from sph_dem.analysis import (load_output, output_files, read_results)
+    from sph_dem.analysis import (git_version, load_output, output_files,
+                                  read_results)
     module = load_example('stirred_tank_mixing')
     args = ['-q', '--tf', '0.03', '--n-frames', '3', '--snapshots', '0.03']
 
@@ -133,8 +135,11 @@ def test_stirred_tank_resumed_run_is_bit_identical(tmp_path):
     # An earlier run in the same directory (stopped at step 60, between
     # outputs): a fresh start removes its outputs.
     run('split', '--max-steps', '60')
-    run('split', '--max-steps', '100')
     split_dir = str(tmp_path / 'split')
+    stale = os.path.join(split_dir, 'history.npz')  # not a stirred tank's
+    open(stale, 'w').close()
+    run('split', '--max-steps', '100')
+    assert not os.path.exists(stale)
     assert os.path.exists(os.path.join(split_dir, 'checkpoint.pkl'))
     # Options other than those it started with are refused, by name, and
     # so is a scheme other than the checkpoint's (here another kernel
@@ -145,6 +150,7 @@ def test_stirred_tank_resumed_run_is_bit_identical(tmp_path):
     with open(checkpoint, 'rb') as f:
         data = pickle.load(f)
     assert data['scheme']['kernel'] == 'QuinticSpline'
+    assert data['code_versions'] == [git_version()]
     with open(checkpoint, 'wb') as f:
         pickle.dump(dict(data, scheme=dict(data['scheme'],
                                            kernel='WendlandQuintic')), f)
@@ -169,6 +175,8 @@ def test_stirred_tank_resumed_run_is_bit_identical(tmp_path):
     assert res[0]['scheme']['h0'] == pytest.approx(1.2 * 0.11 / 5)
     assert res[1]['resumed_at'] == [pytest.approx(0.01)]
     assert res[0]['resumed_at'] == []
+    assert res[1]['code_versions'] == [git_version()] * 2
+    assert res[0]['code_versions'] == [git_version()]
     for curve in ('mixing', 'stirrer'):
         for key, values in res[0]['curves'][curve].items():
             assert np.array_equal(values, res[1]['curves'][curve][key]), key
@@ -203,3 +211,80 @@ def test_automate_resumes_a_stopped_case_only(tmp_path):
     resumed = [os.path.basename(c.root) for c in problem.cases
                if '--resume' in c.command]
     assert resumed == ['paddle_rho_1050_v1']
+
+
+def _sleeper(tag):
+    """A live process whose command line holds ``tag`` (once it has
+    started: until then its command line is that of its parent)."""
+    import subprocess
+    import sys
+    import time
+    proc = subprocess.Popen([sys.executable, '-c',
+                             'import time; time.sleep(60)', tag])
+    for _ in range(1000):
+        with open('/proc/%d/cmdline' % proc.pid, 'rb') as f:
+            if tag.encode() in f.read():
+                return proc
+        time.sleep(0.01)
+    proc.kill()
+    raise RuntimeError('the test process did not start')
+
+
+def test_a_running_case_holds_its_output_directory(tmp_path):
+    """A second run in the directory of a live one is refused by name; a
+    dead process, or a live one running something else (a process id
+    reused), does not hold it; the run gives it back."""
+    from sph_dem.checkpoint import claim_output_dir, live_run
+    out = str(tmp_path)
+    release = claim_output_dir(out, 'stirred_tank_mixing')
+    assert live_run(out) == os.getpid()
+    claim_output_dir(out, 'stirred_tank_mixing')    # itself again: allowed
+    release()
+    assert live_run(out) is None
+    other = _sleeper('stirred_tank_mixing')
+    try:
+        with open(os.path.join(out, 'run.pid'), 'w') as f:
+            f.write('%d\nstirred_tank_mixing\n' % other.pid)
+        with pytest.raises(ValueError, match='in use by a run .*%d'
+                           % other.pid):
+            claim_output_dir(out, 'stirred_tank_mixing')
+        with open(os.path.join(out, 'run.pid'), 'w') as f:
+            f.write('%d\nstirred_tank_3d\n' % other.pid)
+        assert live_run(out) is None
+    finally:
+        other.kill()
+        other.wait()
+    with open(os.path.join(out, 'run.pid'), 'w') as f:
+        f.write('%d\nstirred_tank_mixing\n' % other.pid)
+    assert live_run(out) is None
+
+
+def test_automate_leaves_running_cases_and_repeated_stops_alone(tmp_path):
+    """automan's task of a case counts as done while the case runs in
+    another process, and when it stopped on a check with the code of now;
+    stopped with other code, it is run again."""
+    import json
+    import sys
+
+    from conftest import ROOT
+    sys.path.insert(0, ROOT)
+    import automate
+
+    from sph_dem.analysis import git_version
+    out = tmp_path / 'case'
+    out.mkdir()
+    task = automate.CaseTask('python x.py', str(out), {})
+    assert not task._is_done()
+    other = _sleeper('stirred_tank_mixing')
+    try:
+        (out / 'run.pid').write_text('%d\nstirred_tank_mixing\n' % other.pid)
+        assert task._is_done()
+    finally:
+        other.kill()
+        other.wait()
+    assert not task._is_done()
+    for version, done in ((git_version(), True), ('0' * 40, False)):
+        (out / 'results.json').write_text(json.dumps(
+            {'status': 'unstable', 'message': 'overlap', 'code_version':
+             version}))
+        assert task._is_done() == done

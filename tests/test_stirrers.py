@@ -143,6 +143,13 @@ def test_impeller_blades_pass_above_a_disk_lying_on_the_floor():
     (['--snapshots', 'nan'], '--snapshots'),
     (['--speed', '0'], '--speed'),
     (['--c0', '-1'], '--c0'),
+    (['--densities', 'nan,2500'], '--densities'),
+    (['--densities', '1050,inf'], '--densities'),
+    (['--n-frames', '0'], '--n-frames'),
+    # Upper blocks of neighbouring columns would overlap (1.7 at D/dx = 5).
+    (['--size-ratio', '1.75'], '--size-ratio'),
+    # Disks under two spacings across.
+    (['--size-ratio', '0.3'], '--size-ratio'),
 ])
 def test_stirred_tank_bad_input_is_a_clear_value_error(run_example, args,
                                                         word):
