@@ -873,7 +873,7 @@ class StirredTankStudy(ResumableProblem):
                      'Lacey, last quarter', 'segregation, last quarter',
                      'layering, last quarter',
                      'off the floor at the end', 'at rest, last quarter',
-                     'mean stirrer power [W/m]',
+                     'mean stirrer power from t = 0 [W/m]',
                      'max overlap / R', 'fluid volume change'],
                     rows)
 
