@@ -134,10 +134,13 @@ class StirredTankMixing(StirredTankApplication):
                 'to %.3g (the upper blocks of neighbouring columns a gap '
                 'apart) at --d-dx %g, got %g.' % (low, high, o.d_dx,
                                                   o.size_ratio))
+        # The disks fall onto the water from up to about 8 D above it, at
+        # up to sqrt(2 g 8 D) = 4.16 m/s, faster than the long waves of the
+        # tank, sqrt(g depth) = 4.02 m/s.
         v_max = max(o.speed, np.sqrt(2 * G * 8 * D))
         if o.c0 is not None:
             require_positive('--c0', o.c0)
-        c0 = o.c0 or 10 * max(v_max, np.sqrt(G * DEPTH))
+        c0 = o.c0 or 10 * v_max
         self.scheme.configure(c0=c0, h0=o.hdx * self.dx, u_max=v_max,
                               gravity=(0.0, -G, 0.0))
 
