@@ -131,6 +131,9 @@ def mixing_series(positions, is_a, radius, lo, hi, cells, depth,
     segregation of population A over ``depth`` and its layering; with
     ``velocities`` (the same shape) the fraction resting on the floor or in
     a bed (:func:`resting_fraction`). Returns a dict of lists."""
+    if velocities is not None and rest_speed is None:
+        raise ValueError('mixing_series: velocities need rest_speed, the '
+                         'speed below which a supported particle rests.')
     series = {k: [] for k in ('lacey', 'std_x', 'std_y', 'std_z', 'mean_up',
                               'suspended', 'resting', 'segregation',
                               'layering')}

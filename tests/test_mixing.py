@@ -52,6 +52,13 @@ def test_lacey_refuses_cells_of_one_particle():
         lacey_index(x, [True, False, True, False], [0, 0], [1, 1], 2)
 
 
+def test_mixing_series_needs_a_rest_speed_with_velocities():
+    x = np.zeros((1, 4, 2))
+    with pytest.raises(ValueError, match='rest_speed'):
+        mixing_series(x, [True, False] * 2, 0.1, [0, 0], [1, 1], 2, 1.0,
+                      velocities=x)
+
+
 def test_dispersion_suspension_and_segregation():
     x = np.array([[0.0, 0.1], [2.0, 0.1], [0.0, 1.0], [2.0, 1.0]])
     std, mean = dispersion(x)
