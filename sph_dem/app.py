@@ -108,14 +108,18 @@ class SPHDEMApplication(Application):
                     objects['obstacle_%d_%d' % (k, j)] = obstacle
         return objects
 
-    def _create_particles(self, particle_factory, *args, **kw):
-        """The scene from ``create_particles``, once this run holds the
-        output directory; resumed, the checkpoint then copied into it
-        (before the neighbour search is built), and the outputs written
-        after it removed. A fresh start removes the outputs, records and
-        checkpoint of an earlier run in the same directory."""
+    def _setup_logging(self):
+        """PySPH's log, once this run holds the output directory: a second
+        run refused there neither writes to its log nor removes anything."""
         if self.checkpointing:
             atexit.register(claim_output_dir(self.output_dir, self.fname))
+        super()._setup_logging()
+
+    def _create_particles(self, particle_factory, *args, **kw):
+        """The scene from ``create_particles``; resumed, the checkpoint
+        then copied into it (before the neighbour search is built), and the
+        outputs written after it removed. A fresh start removes the outputs,
+        records and checkpoint of an earlier run in the same directory."""
         super()._create_particles(particle_factory, *args, **kw)
         if not self.checkpointing:
             return
