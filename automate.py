@@ -24,7 +24,7 @@ from automan.api import Automator, PySPHProblem, Simulation  # noqa: E402
 from automan.automation import PySPHTask  # noqa: E402
 
 from sph_dem.analysis import convergence_order, git_version  # noqa: E402
-from sph_dem.checkpoint import live_run  # noqa: E402
+from sph_dem.checkpoint import live_run, read_checkpoint  # noqa: E402
 
 JOB = dict(n_core=1, n_thread=1)
 PY = 'python examples/'
@@ -120,6 +120,18 @@ def resume_if_stopped(path):
     stopped = os.path.exists(os.path.join(path, 'checkpoint.pkl')) and \
         not os.path.exists(os.path.join(path, 'results.json'))
     return {'resume': None} if stopped else {}
+
+
+def not_run(path):
+    """What a table says of a case in ``path`` that has no results yet:
+    'running' or 'stopped' (the next ``python automate.py`` resumes it),
+    with the time of its last checkpoint, or 'not run'."""
+    running = live_run(path) is not None
+    checkpoint = os.path.join(path, 'checkpoint.pkl')
+    if not os.path.exists(checkpoint):
+        return 'running' if running else 'not run'
+    t = read_checkpoint(checkpoint)['solver']['t']
+    return '%s at t = %.4g s' % ('running' if running else 'stopped', t)
 
 
 class CaseTask(PySPHTask):
@@ -815,7 +827,8 @@ class StirredTankStudy(ResumableProblem):
                                             opts=opts,
                                             since=self.since_for(opts))
             if res is None or source.startswith('outdated'):
-                rows.append([name, 'not run', source or ''] + [''] * 11)
+                rows.append([name, not_run(case.input_path()) if res is None
+                             else 'not run', source or ''] + [''] * 11)
                 continue
             if res['status'] != 'completed':
                 rows.append([name, res['status'], source,
@@ -933,7 +946,7 @@ class StirredTankResolution(ResumableProblem):
         if res is None or res['status'] != 'completed' or \
                 source.startswith('outdated'):
             return None, ('%s, %s' % (source, res['status']) if res
-                          else 'not run')
+                          else not_run(case.input_path()))
         return res, '%s (%s)' % (source, short_version(res['code_version']))
 
     def measure(self, res):

@@ -288,3 +288,25 @@ def test_automate_leaves_running_cases_and_repeated_stops_alone(tmp_path):
             {'status': 'unstable', 'message': 'overlap', 'code_version':
              version}))
         assert task._is_done() == done
+
+
+def test_tables_say_where_an_unfinished_case_stands(tmp_path):
+    """A case without results reads 'not run', or 'stopped' or 'running'
+    with the time of its last checkpoint."""
+    import sys
+
+    from conftest import ROOT
+    sys.path.insert(0, ROOT)
+    import automate
+    assert automate.not_run(str(tmp_path)) == 'not run'
+    with open(tmp_path / 'checkpoint.pkl', 'wb') as f:
+        pickle.dump({'solver': {'t': 1.925}}, f)
+    assert automate.not_run(str(tmp_path)) == 'stopped at t = 1.925 s'
+    other = _sleeper('stirred_tank_mixing')
+    try:
+        (tmp_path / 'run.pid').write_text('%d\nstirred_tank_mixing\n'
+                                          % other.pid)
+        assert automate.not_run(str(tmp_path)) == 'running at t = 1.925 s'
+    finally:
+        other.kill()
+        other.wait()
