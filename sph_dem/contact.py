@@ -455,7 +455,12 @@ def patch_contact_force(xn=0.0, r2=0.0, area=0.0, rad=0.0, m=0.0,
     overlap = rad - xn
     if overlap <= 0.0 or xn <= 0.0:
         return 0.0
-    w = surface_weight(r2 - xn * xn, area, dim)
+    # The tangential offset squared; rounding can make it slightly negative
+    # for a centre on the patch's normal, whose weight is the largest.
+    t2 = r2 - xn * xn
+    if t2 < 0.0:
+        t2 = 0.0
+    w = surface_weight(t2, area, dim)
     if w <= 0.0:
         return 0.0
     kn = 4.0 / 3.0 * e_star * sqrt(rad)

@@ -432,7 +432,9 @@ class RigidBodies:
         for _ in range(self.substeps):
             self._contact_kick(0.5 * h, rates, free)
             self._rotate_and_translate(h, iterations)
-            if through_members:     # disks and spheres touch by centre
+            # Without a contact radius bodies touch through their members,
+            # which must follow them; disks and spheres touch by centre.
+            if through_members:
                 self.place_members()
             self.F_contact, self.T_contact = self.contact.forces(self, h)
             rates = self._contact_rates()

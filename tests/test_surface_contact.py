@@ -93,3 +93,18 @@ def test_spheres_and_bodies_scene_has_surface_contact():
     assert {'HertzSurfaceContact', 'HertzSurfaceReaction'} <= names(s)
     assert 'HertzSurfaceContact' not in names(SPHDEMScheme(
         dim=3, spheres=['balls'], contact=ContactModel()))
+
+
+def test_patch_on_the_sphere_centres_normal_keeps_its_weight():
+    """A centre on the patch particle's normal: r2 = xn^2, which rounding
+    can put a hair below it (a negative tangential offset squared). The
+    patch keeps its full weight instead of a NaN (compiled) or a math error
+    (Python)."""
+    import math
+
+    from sph_dem.contact import patch_contact_force
+    xn = 0.0300000001
+    args = (0.01, 0.031, 1.0, 1e9, 0.0, 0.0, 3)
+    exact = patch_contact_force(xn, xn * xn, *args)
+    below = patch_contact_force(xn, math.nextafter(xn * xn, 0.0), *args)
+    assert exact > 0.0 and below == exact
