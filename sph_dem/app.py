@@ -151,6 +151,15 @@ class SPHDEMApplication(Application):
             print('sph_dem: removed outputs written after step %d: %s'
                   % (self.solver.count, ', '.join(stale)))
 
+    def _configure_solver(self):
+        """PySPH's, then the bodies' contact sub-steps fitted to a
+        ``--timestep`` (:meth:`~sph_dem.scheme.SPHDEMScheme.
+        fit_contact_substeps`)."""
+        super()._configure_solver()
+        if self.options.time_step is not None and \
+                hasattr(self.scheme, 'fit_contact_substeps'):
+            self.scheme.fit_contact_substeps(self.solver.dt)
+
     def solve(self):
         """PySPH's solve, with the clock of :meth:`run_time` started (also
         for a caller that solves without :meth:`run`, as the benchmarks

@@ -182,6 +182,8 @@ class RigidBodies:
         self.gravity = np.asarray(gravity, float)
         self.contact = contact
         self.substeps = 1
+        # The contact step the sub-steps keep to (None: single rate).
+        self.contact_step = None
         self._t_contact = 0.0
         self._contact_current = False
         self.kinematics = [None] * n

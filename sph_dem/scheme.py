@@ -540,6 +540,21 @@ class SPHDEMScheme(Scheme):
                 self._ensure_properties(pa, props, clean)
                 pa.set_output_arrays(list(output))
 
+    def fit_contact_substeps(self, dt):
+        """The bodies' contact sub-steps for the step ``dt`` the run takes
+        where it is not the one :meth:`make_rigid_bodies` saw (PySPH sets
+        ``--timestep`` after the particles are made): as many as keep each
+        sub-step within the contact step."""
+        for bodies in self.bodies:
+            if bodies.contact_step is None:
+                continue
+            n = max(1, int(np.ceil(dt / bodies.contact_step - 1e-9)))
+            if n != bodies.substeps:
+                bodies.substeps = n
+                print('sph_dem: --timestep %.4e s: %d body contact '
+                      'sub-step(s) of %r a step' % (dt, n,
+                                                    bodies.array.name))
+
     def make_rigid_bodies(self, members, name='bodies', inertia=None,
                           omega=None, max_angle=0.02, mass_properties=None,
                           contact=None, gravity=None, contact_substeps=True):
@@ -590,6 +605,7 @@ class SPHDEMScheme(Scheme):
             if contact is not None:
                 dt_contact = contact.time_step(bodies)
                 if contact_substeps and self.fluids:
+                    bodies.contact_step = dt_contact
                     bodies.substeps = max(1, int(np.ceil(
                         self.solver.dt / dt_contact - 1e-9)))
                 elif dt_contact < self.solver.dt:

@@ -341,3 +341,23 @@ def test_stirred_tank_3d_scene_has_wendland_c2_at_h_1_3_dx(tmp_path):
         near, _ = cKDTree(np.c_[spheres.x, spheres.y, spheres.z]).query(
             np.c_[fluid.x, fluid.y, fluid.z])
         assert near.min() >= r0_dx * dx
+
+
+def test_a_given_timestep_keeps_the_contact_sub_steps_within_the_contact_step(
+        tmp_path):
+    """PySPH sets ``--timestep`` after the bodies are made; their contact
+    sub-steps are fitted to it: twice the scene's step, twice the sub-steps
+    (the sub-step within the contact step), and a tenth of it, one."""
+    from conftest import load_example
+    module = load_example('stirred_tank_mixing')
+
+    def bodies(*extra):
+        app = module.StirredTankMixing()
+        app.setup(['-q', '-d', str(tmp_path), '--tf', '0.01'] + list(extra))
+        return app.solver.dt, app.bodies
+    dt, own = bodies()
+    assert own.substeps >= 2 and dt / own.substeps <= own.contact_step
+    dt2, twice = bodies('--timestep', repr(float(2 * dt)))
+    assert dt2 == 2 * dt and twice.substeps == 2 * own.substeps
+    assert dt2 / twice.substeps <= twice.contact_step
+    assert bodies('--timestep', repr(float(0.1 * dt)))[1].substeps == 1
