@@ -42,7 +42,7 @@ from scipy.spatial import cKDTree
 from .contact import (effective_modulus, effective_shear_modulus,
                       hertz_normal_force, mindlin_tangential_force)
 from .materials import (hertz_contact_time, hertz_damping_coefficient,
-                        tangential_damping_coefficient)
+                        pair_contact_times, tangential_damping_coefficient)
 
 
 def cross(a, b):
@@ -180,26 +180,26 @@ class BodyContact:
         self.largest_overlap = 0.0
 
     def time_step(self, bodies):
-        """Hertz contact time of the lightest body against another (sphere
-        bodies), a wall or an obstacle, at ``v_max``, over
-        ``steps_per_contact``."""
+        """Shortest Hertz contact time, at ``v_max``, over
+        ``steps_per_contact``: of any two of the bodies' (radius, mass) kinds
+        (sphere bodies), or of a kind against a wall or an obstacle. Bodies
+        touching through their members have the members' ``point_radius``
+        and the body's mass."""
         mat = self.material
-        m = bodies.M.min()
+        radius = self.radius if self.radius is not None else np.full(
+            bodies.n, self.point_radius)
+        r, m = np.unique(np.column_stack([radius, bodies.M]), axis=0).T
         times = []
-        if self.radius is not None:
-            r = self.radius.min()
-            if bodies.n > 1:
-                times.append(hertz_contact_time(
-                    effective_modulus(mat.E, mat.nu, mat.E, mat.nu),
-                    0.5 * r, 0.5 * m, self.v_max))
-        else:
-            r = self.point_radius
+        if self.radius is not None and bodies.n > 1:
+            times.append(np.min(pair_contact_times(
+                effective_modulus(mat.E, mat.nu, mat.E, mat.nu), r, m,
+                self.v_max)))
         others = [self.wall_material] if self.planes else []
         others += [o.material for o in self.obstacles]
         for other in others:
-            times.append(hertz_contact_time(
+            times.append(np.min(hertz_contact_time(
                 effective_modulus(mat.E, mat.nu, other.E, other.nu), r, m,
-                self.v_max))
+                self.v_max)))
         return min(times) / self.steps_per_contact if times else np.inf
 
     def forces(self, bodies, dt=0.0):

@@ -53,6 +53,15 @@ def hertz_contact_time(E_star, R_star, m_star, v):
     return 2.868 * (m_star ** 2 / (R_star * E_star ** 2 * v)) ** 0.2
 
 
+def pair_contact_times(E_star, radius, mass, v):
+    """:func:`hertz_contact_time` of every pair of the kinds of spheres
+    (arrays ``radius``, ``mass``, one entry a kind), as a matrix."""
+    r_i, r_j = radius[:, None], radius[None, :]
+    m_i, m_j = mass[:, None], mass[None, :]
+    return hertz_contact_time(E_star, r_i * r_j / (r_i + r_j),
+                              m_i * m_j / (m_i + m_j), v)
+
+
 def hertz_max_overlap(E_star, R_star, m_star, v):
     return (15 * m_star * v ** 2 / (16 * E_star * R_star ** 0.5)) ** 0.4
 

@@ -37,7 +37,7 @@ from .integrator import (FluidStep, KickDriftKickIntegrator, MemberStep,
                          RigidBodyKDKIntegrator, SphereStep)
 from .materials import (Material, effective_modulus, hertz_contact_time,
                         hertz_max_overlap, hertz_damping_coefficient,
-                        tangential_damping_coefficient)
+                        pair_contact_times, tangential_damping_coefficient)
 from .timestep import describe_time_step, fluid_time_step_limits
 from .validation import (require_choice, require_non_negative,
                          require_positive)
@@ -309,17 +309,20 @@ class SPHDEMScheme(Scheme):
         return min(limits.values())
 
     def dem_time_step(self, pa):
-        """Hertz contact time of the stiffest, fastest pair over
-        ``steps_per_contact``: the smallest, lightest spheres of the stiffest
-        material meeting each other, or a plane wall, at ``v_max``."""
+        """Hertz contact time of the shortest contact over
+        ``steps_per_contact``: any pair of the spheres' (radius, mass) kinds,
+        or a kind against a plane wall, of the stiffest material, at
+        ``v_max``. The time goes as (m*^2 / R*)^(1/5), so a pair's is not
+        that of the smallest radius with the smallest mass where the
+        lightest spheres are not the smallest."""
         c = self.contact
-        rad, m = pa.rad.min(), pa.m.min()
         stiff = Material(pa.E.max(), pa.poisson[np.argmax(pa.E)])
-        times = [hertz_contact_time(effective_modulus(stiff, stiff),
-                                    0.5 * rad, 0.5 * m, c.v_max)]
+        rad, m = np.unique(np.column_stack([pa.rad, pa.m]), axis=0).T
+        times = [np.min(pair_contact_times(effective_modulus(stiff, stiff),
+                                           rad, m, c.v_max))]
         if c.planes:
-            times.append(hertz_contact_time(
-                effective_modulus(stiff, c.wall_material), rad, m, c.v_max))
+            times.append(np.min(hertz_contact_time(
+                effective_modulus(stiff, c.wall_material), rad, m, c.v_max)))
         return min(times) / c.steps_per_contact
 
     def check_overlap_range(self, pa):

@@ -383,3 +383,27 @@ def test_watchdog_reports_history_overflow():
     pa.contact_overflow[1] = 1
     with pytest.raises(SimulationUnstable, match='n_slots'):
         Watchdog({}).check([pa], 0.1)
+
+
+def test_dem_time_step_is_that_of_the_shortest_pair():
+    """Small heavy spheres (R 0.01 m, m 1e-3 kg) with large light ones
+    (0.02 m, 5e-4 kg): the contact time goes as (m*^2 / R*)^(1/5), and the
+    shortest is that of two large ones (m* 2.5e-4 kg, R* 0.01 m), not that
+    of the smallest radius with the smallest mass, 2^(1/5) times longer."""
+    from sph_dem.materials import (effective_modulus, hertz_contact_time,
+                                   pair_contact_times)
+    pa = sphere_array('s', [np.array([0.0, 0.1]), np.zeros(2), np.zeros(2)],
+                      np.array([0.01, 0.02]), MAT, 3)
+    pa.m[:] = [1e-3, 5e-4]
+    scheme = SPHDEMScheme(dim=3, spheres=['s'], contact=ContactModel(
+        v_max=2.0, steps_per_contact=10))
+    e_star = effective_modulus(MAT, MAT)
+    two_large = hertz_contact_time(e_star, 0.01, 2.5e-4, 2.0)
+    assert scheme.dem_time_step(pa) == pytest.approx(two_large / 10,
+                                                     rel=1e-12)
+    times = pair_contact_times(e_star, np.array([0.01, 0.02]),
+                               np.array([1e-3, 5e-4]), 2.0)
+    assert times[0, 1] == times[1, 0] == pytest.approx(hertz_contact_time(
+        e_star, 0.02 / 3, 1e-3 / 3, 2.0), rel=1e-12)
+    old = hertz_contact_time(e_star, 0.005, 2.5e-4, 2.0)
+    assert old / two_large == pytest.approx(2 ** 0.2, rel=1e-12)
