@@ -12,6 +12,12 @@ coefficient gives the requested restitution,
     F_n = \max(0,\; k_n\delta^{3/2} - \alpha\sqrt{m^* k_n}\,\delta^{1/4}
     v_n), \qquad k_n = \tfrac43 E^*\sqrt{R^*}.
 
+Unlike the DEM spheres, which take end-of-step predicted velocities, the
+law takes the bodies' velocity after the sub-step's first half kick. The
+lag is half a sub-step; in a head-on collision of two disk bodies at 40 to
+80 sub-steps a contact the restitution is within 0.3 % of the requested 0.5
+and 1.1-1.7 % low at 0.1 (``tests/test_coupling.py``).
+
 Two kinds of shape:
 
 - bodies with a contact ``radius`` (disks and spheres) touch each other and

@@ -741,3 +741,14 @@ def test_contact_substeps_move_the_added_mass_of_an_immersed_body():
     # After the contact the bodies fall with g M / (M + B) = g / 2.
     np.testing.assert_allclose(sub.F_members[:, 0], -0.01 * (-9.81 / 2),
                                rtol=1e-6)
+
+
+@pytest.mark.parametrize('e, tol', [(0.9, 0.005), (0.5, 0.005), (0.1, 0.02)])
+def test_body_collision_gives_the_requested_restitution(e, tol):
+    """The head-on collision above in 50 contact sub-steps of 10 us (80 in
+    its 0.8 ms contact): the rebound speed over the approach speed is the
+    requested restitution. The contact law takes the bodies' half-step
+    velocity, which lags by half a sub-step: measured, -1.1 % at e = 0.1
+    and +0.1 % at the study's 0.5 (at 40 a contact: -1.7 % and +0.3 %)."""
+    b = _collide(50, 5e-4, e=e)
+    assert b.v[1, 0] - b.v[0, 0] == pytest.approx(e, rel=tol)
