@@ -584,6 +584,12 @@ class SPHDEMScheme(Scheme):
             raise ValueError('make_rigid_bodies: bodies immersed in fluid '
                              'need mass_properties (see sph_dem.geometry.'
                              'solid_body); their members carry fluid mass.')
+        if self.spheres and np.any(members.E[members.area > 0.0] <= 0.0):
+            raise ValueError(
+                'make_rigid_bodies: %r has surface patches (area > 0) for the '
+                'spheres to touch but no Young\'s modulus there (E = 0 turns '
+                'the contact off): set the members\' E and poisson to the '
+                'material of its surface.' % members.name)
         if self.surface_guard and not np.any(members.depth > 0.0):
             raise ValueError(
                 'make_rigid_bodies: %r has no surface normals, which the '

@@ -108,3 +108,16 @@ def test_patch_on_the_sphere_centres_normal_keeps_its_weight():
     exact = patch_contact_force(xn, xn * xn, *args)
     below = patch_contact_force(xn, math.nextafter(xn * xn, 0.0), *args)
     assert exact > 0.0 and below == exact
+
+
+def test_a_surface_without_a_modulus_is_refused_by_name():
+    """Surface patches with E = 0 would switch the spheres' contact with
+    them off without a word."""
+    scheme = SPHDEMScheme(dim=3, spheres=['ball3'], rigid_bodies=['wall3'],
+                          contact=ContactModel())
+    wall = _wall('wall3', 3)
+    scheme.setup_properties([wall])
+    scheme.make_rigid_bodies(wall)
+    wall.E[3] = 0.0
+    with pytest.raises(ValueError, match="'wall3' has surface patches.*E"):
+        scheme.make_rigid_bodies(wall)
