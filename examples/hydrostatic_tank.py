@@ -10,7 +10,9 @@ died out. Checked against the hydrostatic solution p = rho0 g (H - y):
   weight of the column, rho0 g H (1 + g H / (2 c0^2)): 0.25 % above rho0 g H
   with c0 = 10 sqrt(2 g H);
 - the spurious speed max|u| / sqrt(g H) over the second half of the run;
-- the drift of the free surface (highest fluid particle) from its start.
+- the drift of the free surface (highest fluid particle) from its start;
+- the largest pressure error of the fluid below the top three spacings at
+  the last output, relative to rho0 g H (``pressure_linf_rel``).
 
     python examples/hydrostatic_tank.py                # H/dx = 40, to 2 s
     python examples/hydrostatic_tank.py --dx 0.05 --tf 1
@@ -114,7 +116,7 @@ class HydrostaticTank(SPHDEMApplication):
         t, p_bottom, u_max, y_top = map(np.asarray,
                                         (t, p_bottom, u_max, y_top))
         late, settled = t >= 0.75 * t[-1], t >= 0.5 * t[-1]
-        y = fluid.y
+        y = fluid.y     # the fluid of the last output, from the loop
         interior = y < H - 3 * dx
         p_exact = hydrostatic_pressure(y, RHO0, G, H)
         wc_offset = G * H / (2.0 * sound_speed(H) ** 2)

@@ -46,10 +46,13 @@ class Poiseuille(SPHDEMApplication):
         require_positive('--nu', o.nu, 'Poiseuille flow needs viscosity.')
         require_positive('--u-max', o.u_max)
         require_positive('--hdx', o.hdx)
-        if o.nx < 6:
-            raise ValueError('--nx must be at least 6 so that the periodic '
-                             'length covers the kernel support, got %d'
-                             % o.nx)
+        reach = self.scheme.get_kernel().radius_scale * o.hdx
+        if o.nx < max(6, int(np.ceil(reach)) + 1):
+            raise ValueError('--nx must be at least %d so that the periodic '
+                             'length covers the kernel support (%g spacings '
+                             'at --hdx %g), got %d.'
+                             % (max(6, int(np.ceil(reach)) + 1), reach,
+                                o.hdx, o.nx))
         self.dx = o.dx
         self.force = 8.0 * o.nu * o.u_max / L ** 2
         self.scheme.configure(

@@ -102,7 +102,7 @@ class TwoParticlesSettling(SPHDEMApplication):
             # On the fluid's lattice, the upper disk shifted with its 10 um
             # offset.
             pts, _ = solid_body(disk_insides[k], c - 0.5 * D,
-                                c + 0.5 * D, dx, layers, RHO_B,
+                                c + 0.5 * D, dx, layers, o.density,
                                 origin=(c[0] - CENTRES[1][0], 0.0))
             coords[0].append(pts[0])
             coords[1].append(pts[1])

@@ -52,7 +52,8 @@ def box_walls(dx, lo, hi, n_layers, faces):
     lo = np.asarray(lo, float)
     n = _cells('box_walls', lo, hi, dx)
     for face in faces:
-        if face[0] not in '+-' or face[1:] not in AXES[:len(lo)]:
+        if len(face) != 2 or face[0] not in '+-' or \
+                face[1] not in AXES[:len(lo)]:
             raise ValueError('box_walls: unknown face %r; use e.g. "-x", '
                              '"+y".' % (face,))
     ranges = []

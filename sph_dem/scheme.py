@@ -110,8 +110,9 @@ class ContactModel:
     planes : plane walls (:class:`PlaneWall`); their material is
         ``wall_material``.
     v_max : largest expected impact speed [m/s], for the time step.
-    steps_per_contact : the DEM time step is the Hertz contact time of the
-        stiffest, fastest pair divided by this.
+    steps_per_contact : the DEM time step is the shortest Hertz contact
+        time of the scene (:meth:`SPHDEMScheme.dem_time_step`) divided by
+        this.
     n_slots : tangential-history slots per sphere.
     max_overlap : the largest Hertz overlap, as a fraction of the radius,
         that an impact at ``v_max`` may reach; beyond it the small-strain

@@ -35,6 +35,9 @@ def test_block_and_walls_tile_space():
     walls3d = box_walls(dx, (0, 0, 0), (0.5, 0.5, 0.5), 3,
                         ('-x', '+x', '-y', '+y', '-z'))
     assert walls3d[0].size == 11 * 11 * 8 - 5 * 5 * 5
+    for face in ('-xy', '-', '+z'):     # '+z' in 2D
+        with pytest.raises(ValueError, match='unknown face'):
+            box_walls(dx, (0.0, 0.0), (1.0, 0.8), 3, (face,))
 
 
 @pytest.mark.parametrize('example, cls, args, word', [
@@ -43,6 +46,9 @@ def test_block_and_walls_tile_space():
     ('poiseuille', 'Poiseuille', ['--nu', '-0.01'], '--nu'),
     ('poiseuille', 'Poiseuille', ['--dx', '0.013'], 'dx'),
     ('poiseuille', 'Poiseuille', ['--kernel', 'Gaussian'], 'kernel'),
+    # The quintic spline reaches 3 h = 7.5 dx at --hdx 2.5: 9 spacings.
+    ('poiseuille', 'Poiseuille', ['--hdx', '2.5', '--nx', '7'],
+     '--nx must be at least 9'),
     ('hydrostatic_tank', 'HydrostaticTank',
      ['--height', '2', '--tank-height', '1'], 'fluid block'),
     ('hydrostatic_tank', 'HydrostaticTank', ['--alpha', '-1'], 'alpha'),
