@@ -170,7 +170,6 @@ def remove_outputs_after(output_dir, fname, count):
     return [os.path.basename(f) for f in stale]
 
 
-
 RUN_PID = 'run.pid'
 
 
