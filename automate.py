@@ -142,7 +142,11 @@ class CaseTask(PySPHTask):
       remove that run's newer outputs;
     - a case that stopped on a check (``results.json`` says ``unstable``)
       with the code that runs now: run again, it would stop again, hours
-      later. Once the code has changed, it is run again from the start.
+      later. Once the code has changed, it is run again from the start;
+    - a case whose run completed (its ``.info`` says so) and wrote
+      ``results.json``, though its post-processing failed after that
+      (automan then sees an error): run again, it would start from zero.
+      ``python examples/<script>.py --post-process <dir>`` redoes the rest.
     """
 
     def _is_done(self):
@@ -161,6 +165,11 @@ class CaseTask(PySPHTask):
                       'not run again until the code changes.'
                       % (self.output_dir, res.get('message', '')))
                 return True
+            info = self._get_info_filename()
+            if res.get('status') == 'completed' and info:
+                with open(info) as f:
+                    if json.load(f).get('completed'):
+                        return True
         return super()._is_done()
 
 

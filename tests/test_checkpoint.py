@@ -261,8 +261,9 @@ def test_a_running_case_holds_its_output_directory(tmp_path):
 
 def test_automate_leaves_running_cases_and_repeated_stops_alone(tmp_path):
     """automan's task of a case counts as done while the case runs in
-    another process, and when it stopped on a check with the code of now;
-    stopped with other code, it is run again."""
+    another process, when it stopped on a check with the code of now
+    (stopped with other code, it is run again), and when its run completed
+    though its post-processing failed."""
     import json
     import sys
 
@@ -288,6 +289,14 @@ def test_automate_leaves_running_cases_and_repeated_stops_alone(tmp_path):
             {'status': 'unstable', 'message': 'overlap', 'code_version':
              version}))
         assert task._is_done() == done
+    # A completed run whose post-processing failed after its results
+    # (automan's job status: error) is not run again from zero.
+    (out / 'results.json').write_text(json.dumps({'status': 'completed'}))
+    (out / 'job_info.json').write_text(json.dumps({'status': 'error'}))
+    (out / 'x.info').write_text(json.dumps({'completed': False}))
+    assert not task._is_done()
+    (out / 'x.info').write_text(json.dumps({'completed': True}))
+    assert task._is_done()
 
 
 def test_tables_say_where_an_unfinished_case_stands(tmp_path):
