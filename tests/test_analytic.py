@@ -1,6 +1,7 @@
 """The quasi-steady sinking model against its hand-worked limits."""
 
 import numpy as np
+import pytest
 
 from sph_dem.analytic import quasi_steady_sinking
 
@@ -49,5 +50,5 @@ def test_the_cube_released_on_the_surface_lands_as_a_drag_balance_says():
     y = quasi_steady_sinking(t, y0=0.13, surface=0.13, y_stop=0.0167,
                              **CUBE)
     t_land = t[np.argmax(y <= 0.0167)]
-    assert 0.26 < t_land < 0.27
+    assert t_land == pytest.approx(0.265, abs=1e-3)
     assert np.all(np.diff(y) <= 0.0)

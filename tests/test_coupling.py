@@ -337,14 +337,14 @@ def test_prescribed_motion_is_followed_and_its_force_recorded():
 
 @pytest.mark.slow
 def test_neutral_body_in_still_water(run_example):
-    """Buoyancy within 2 %, drift after release at most 0.01 D in 1 s, and
+    """Buoyancy within 0.1 %, drift after release at most 0.01 D in 1 s, and
     a symmetric body that does not turn. At D/dx = 5, the resolution of the
     study's disks, cheaper than the example's default D/dx = 8 (the table
     in docs/validation.md); measured 4.8e-5, 0.0054 D and 1.25e-13 rad."""
     app = run_example('body_in_still_water', 'BodyInStillWater', '--dx',
                       '0.02')
     e = read_results(app.output_dir)['errors']
-    assert e['buoyancy_rel'] < 0.02
+    assert e['buoyancy_rel'] < 1e-3
     assert e['drift_over_D'] <= 0.01
     assert e['max_angle_rad'] < 1e-9
 

@@ -174,9 +174,17 @@ def test_plane_contact(evaluated):
     np.testing.assert_allclose(_force(pa, i), [0, fn, 0], rtol=1e-10)
     pm = evaluated['plane_mindlin']
     assert pm.fy[i] == pytest.approx(fn, rel=1e-10)
-    # Contact point of sphere 2 slides along +x (u + wz R > 0); friction
-    # opposes it and its torque (-R n) x F_t = R F_x z slows the spin.
-    assert pm.fx[i] * pm.up[i] < 0
+    # Contact point of sphere 2 slides along +x at u + wz R = 0.25 m/s;
+    # the first step's spring and Tsuji damping, below the Coulomb cap,
+    # oppose it, and their torque (-R n) x F_t = R F_x z slows the spin.
+    vt = pm.up[i] + pm.wzp[i] * pm.rad[i]
+    assert vt == pytest.approx(0.25)
+    g_star = 1 / ((2 - MAT.nu) / MAT.G + (2 - WALLMAT.nu) / WALLMAT.G)
+    kt = 8 * g_star * np.sqrt(pm.rad[i] * delta)
+    ft = -kt * vt * DT - BETA_T * np.sqrt(pm.m[i] * kt) * vt
+    assert abs(ft) < MU * fn
+    assert pm.fx[i] == pytest.approx(ft, rel=1e-9)
+    assert pm.fx[i] == pytest.approx(-4.2571, rel=1e-4)
     assert pm.tz[i] == pytest.approx(pm.rad[i] * pm.fx[i], rel=1e-10)
 
 
@@ -184,12 +192,19 @@ def test_weight(evaluated):
     pa = evaluated['gravity']
     np.testing.assert_allclose(pa.fy, -9.81 * pa.m)
     np.testing.assert_allclose(pa.fx, pa.m)
+    np.testing.assert_allclose(pa.fz, 0.5 * pa.m)
 
 
 @pytest.mark.parametrize('e', [0.1, 0.3, 0.5, 0.7, 0.9, 0.98])
 def test_damping_coefficient_gives_the_restitution(e):
     assert _restitution_of(hertz_damping_coefficient(e)) == \
         pytest.approx(e, rel=1e-8)
+
+
+def test_undamped_impact_is_elastic():
+    """Pins the impact model itself, which the round trip above would
+    not: without damping the rebound speed is the approach speed."""
+    assert _restitution_of(0.0) == pytest.approx(1.0, abs=1e-8)
 
 
 def test_dem_only_scene_is_lean():
@@ -231,7 +246,7 @@ def test_bad_contact_settings(kw, word):
 
 
 def test_scene_with_spheres_needs_a_contact_model():
-    with pytest.raises(ValueError, match='contact'):
+    with pytest.raises(ValueError, match='a scene with spheres needs'):
         SPHDEMScheme(dim=3, spheres=['s'])
 
 
@@ -255,7 +270,6 @@ def test_measured_restitution(tmp_path, e):
         app.run(['-q', '-d', out, '--restitution', str(e), '--speed',
                  str(speed)])
         res = read_results(out)
-        assert res['errors']['restitution_rel'] < 0.02
         assert res['restitution_measured'] == pytest.approx(e, rel=0.02)
 
 

@@ -19,6 +19,14 @@ def test_poiseuille_series_limits():
     steady = 1e-5 / (2 * 0.01) * y * (1 - y)
     np.testing.assert_allclose(poiseuille_series(y, 1e4, 1e-5, 0.01, 1.0),
                                steady, atol=1e-15)
+    # At t = 10 s, mid-channel, by hand: the steady 1.25e-4 m/s less the
+    # first two modes (k = 1, 3) of 4 F L^2 / (nu pi^3 k^3) sin(k pi / 2)
+    # exp(-k^2 pi^2 nu t / L^2); the others add less than 1e-16.
+    decay = np.exp(-np.pi ** 2 * 0.01 * 10.0)
+    mid = 1.25e-4 - 4e-5 / (0.01 * np.pi ** 3) * (decay - decay ** 9 / 27)
+    assert mid == pytest.approx(7.6919e-5, rel=1e-4)
+    assert poiseuille_series([0.5], 10.0, 1e-5, 0.01, 1.0)[0] == \
+        pytest.approx(mid, rel=1e-10)
 
 
 def test_block_and_walls_tile_space():
@@ -44,7 +52,8 @@ def test_block_and_walls_tile_space():
     ('poiseuille', 'Poiseuille', ['--dx', '-0.1'], '--dx'),
     ('poiseuille', 'Poiseuille', ['--dx', '0'], '--dx'),
     ('poiseuille', 'Poiseuille', ['--nu', '-0.01'], '--nu'),
-    ('poiseuille', 'Poiseuille', ['--dx', '0.013'], 'dx'),
+    ('poiseuille', 'Poiseuille', ['--dx', '0.013'],
+     'not whole multiples of dx'),
     ('poiseuille', 'Poiseuille', ['--kernel', 'Gaussian'], 'kernel'),
     # The quintic spline reaches 3 h = 7.5 dx at --hdx 2.5: 9 spacings.
     ('poiseuille', 'Poiseuille', ['--hdx', '2.5', '--nx', '7'],

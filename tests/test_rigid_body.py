@@ -58,10 +58,22 @@ def test_rotation_is_orthonormal_and_exact():
                                np.tile(np.eye(3), (2, 1, 1)), atol=1e-15)
     np.testing.assert_allclose(R[0][:2, :2], [[np.cos(0.6), -np.sin(0.6)],
                                               [np.sin(0.6), np.cos(0.6)]])
+    # Body 1 by hand (Rodrigues): R = 1 + sin(a) K + (1 - cos(a)) K^2 about
+    # the unit axis k of w, a = |w| dt; it leaves its axis where it is.
+    a = 0.3 * np.sqrt(1 + 4 + 0.25)
+    k = w[1] / np.linalg.norm(w[1])
+    K = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
+    np.testing.assert_allclose(R[1], np.eye(3) + np.sin(a) * K +
+                               (1 - np.cos(a)) * K @ K, atol=1e-15)
+    np.testing.assert_allclose(R[1] @ w[1], w[1], atol=1e-15)
+    assert np.linalg.det(R[1]) == pytest.approx(1.0, abs=1e-15)
+    # Re-orthonormalising a slightly skewed rotation gives the rotation
+    # back (to the skew), not just any orthonormal matrix.
     skewed = R + 1e-6 * np.random.default_rng(0).normal(size=R.shape)
     Q = orthonormalise(skewed)
     np.testing.assert_allclose(Q @ np.transpose(Q, (0, 2, 1)),
                                np.tile(np.eye(3), (2, 1, 1)), atol=1e-14)
+    np.testing.assert_allclose(Q, R, atol=5e-6)
 
 
 def test_row_cross_product_has_the_bits_of_numpy_cross():
@@ -107,7 +119,7 @@ def test_free_brick_conserves_momentum_and_energy_over_100_turns(
     app = run_example('rigid_body_free_rotation', 'FreeRotation')
     err = read_results(app.output_dir)['errors']
     assert err['angular_momentum_rel'] < 1e-12
-    assert err['kinetic_energy_rel'] < 0.01
+    assert err['kinetic_energy_rel'] < 1e-4      # measured 1.2e-5
     assert err['orthonormality'] < 1e-10
 
 

@@ -92,7 +92,8 @@ def test_scene_without_walls_has_no_wall_terms():
     ('nu', -1e-6), ('alpha', -0.1), ('delta', -1.0), ('rho0', 0.0),
     ('c0', -3.0), ('h0', 0.0), ('kernel', 'Gauss'), ('dim', 4)])
 def test_bad_parameters_name_themselves(param, value):
-    with pytest.raises(ValueError, match=param):
+    # The name as a word: 'nu' would also match 'number'.
+    with pytest.raises(ValueError, match=r'\b%s\b' % param):
         make(**{param: value})
 
 

@@ -38,9 +38,18 @@ def test_paddle_refuses_a_stroke_too_short_for_its_ramps():
 
 
 def test_impeller_spins_up_smoothly():
+    """omega = rate (3 s^2 - 2 s^3), s = (t - start) / ramp: by hand 2 rad/s
+    half-way and 0.625 rad/s a quarter of the way, 6 rad/s^2 at most,
+    and no jump in angular acceleration where the ramp starts and ends."""
     m = RotatingImpeller(rate=4.0, start=0.5, ramp=1.0)
     assert m(0.4)[1] == (0.0, 0.0, 0.0)
-    assert m(1.0)[1][2] == pytest.approx(4.0 * smooth_ramp(0.5))
+    assert m(1.0)[1][2] == pytest.approx(2.0)
+    assert m(0.75)[1][2] == pytest.approx(0.625)
+    assert smooth_ramp(0.25) == pytest.approx(0.15625)
+    slope = [(m(t + 1e-4)[1][2] - m(t)[1][2]) / 1e-4
+             for t in (0.5, 1.0 - 5e-5, 1.5 - 1e-4)]
+    assert slope[0] < 0.01 and slope[2] < 0.01
+    assert slope[1] == pytest.approx(6.0, rel=1e-6)
     assert m(2.0)[1][2] == 4.0
     assert m(2.0)[0] == (0.0, 0.0, 0.0)
 
@@ -134,7 +143,10 @@ def test_impeller_blades_pass_above_a_disk_lying_on_the_floor():
     assert swept == pytest.approx(0.4543, abs=1e-4)
     lowest = centre[1] - swept
     assert lowest == pytest.approx(0.2167, abs=1e-4)
-    assert lowest - (module.D + 2 * app.dx) > 0.5 * module.D
+    assert lowest - (module.D + 2 * app.dx) == pytest.approx(0.0627,
+                                                             abs=5e-4)
+    # A disk resting on another (2 D + 3 dx) is within their reach.
+    assert lowest < 2 * module.D + 3 * app.dx
 
 
 @pytest.mark.parametrize('args, word', [
