@@ -525,12 +525,15 @@ def test_bodies_starting_inside_the_contact_gap_are_refused():
 def test_forced_wedge_slamming_force_lies_between_the_theories(run_example):
     """A wedge driven into water at 5.05 m/s: over 2-10 ms the slamming
     force lies between von Karman's (no pile-up) and Wagner's, as the
-    similarity solution of Zhao & Faltinsen does."""
+    similarity solution of Zhao & Faltinsen does; at this coarse dx
+    (20 mm) measured 0.746 of Wagner's (0.661 at 10 mm, docs/
+    validation.md)."""
     app = run_example('wedge_entry', 'WedgeEntry', '--mode', 'forced',
                       '--dx', '0.02', '--tf', '0.01')
     e = read_results(app.output_dir)['errors']
     assert 1.0 < e['force_over_von_karman']
     assert e['force_over_wagner'] < 1.0
+    assert e['force_over_wagner'] == pytest.approx(0.746, abs=0.02)
 
 
 def _collide(substeps, dt, e=0.7, released=False):

@@ -193,8 +193,10 @@ def test_stirred_tank_short_run_writes_its_study_outputs(run_example):
     assert mixing['lacey'][0] == pytest.approx(0.0, abs=1e-12)
     assert min(mixing['suspended']) == 1.0
     # Released at rest above the water: still at first, but on nothing, so
-    # none rests; by 0.05 s they fall at 0.5 m/s.
+    # none rests; by 0.05 s they fall at 0.5 m/s, freely: g t^2 / 2.
     assert mixing['resting'][0] == mixing['resting'][-1] == 0.0
+    assert mixing['mean_up'][0] - mixing['mean_up'][-1] == pytest.approx(
+        0.5 * 9.81 * 0.05 ** 2, rel=1e-3)
     # The paddle waits for 1 s: no power before it moves.
     assert np.abs(res['curves']['stirrer']['power']).max() == 0.0
     for name in ('mixing.png', 'mixing.gif', 'bodies.npz', 'stirrer.npz'):
