@@ -173,12 +173,26 @@ def remove_outputs_after(output_dir, fname, count):
 RUN_PID = 'run.pid'
 
 
+def process_start(pid):
+    """When process ``pid`` started (clock ticks since boot, from Linux's
+    ``/proc``), or None where that cannot be read."""
+    try:
+        with open('/proc/%d/stat' % pid) as f:
+            stat = f.read()
+    except OSError:
+        return None
+    # Fields after the command name, which may hold spaces: the 22nd field
+    # of the line is the 20th of these.
+    return int(stat[stat.rindex(')') + 2:].split()[19])
+
+
 def live_run(output_dir):
     """The process id of a run that is going on in ``output_dir`` (its
-    ``run.pid`` names a live process of the same script), or None."""
+    ``run.pid`` names a live process, started when that run started, of
+    the same script), or None."""
     try:
         with open(os.path.join(output_dir, RUN_PID)) as f:
-            pid, script = f.read().split('\n')[:2]
+            pid, script, started = (f.read().split('\n') + [''])[:3]
         pid = int(pid)
     except (OSError, ValueError):
         return None
@@ -190,7 +204,11 @@ def live_run(output_dir):
         return None
     except PermissionError:     # alive, another user's
         pass
-    try:    # a process id reused since (the machine started again)
+    # A process id can be reused, by any process once the machine has
+    # started again: the start time tells them apart, else the script.
+    if started and process_start(pid) is not None:
+        return pid if process_start(pid) == int(started) else None
+    try:
         with open('/proc/%d/cmdline' % pid, 'rb') as f:
             if script.encode() not in f.read():
                 return None
@@ -210,8 +228,10 @@ def claim_output_dir(output_dir, script):
             '(process %d); wait for it, stop it, or give another -d.'
             % (output_dir, pid))
     path = os.path.join(output_dir, RUN_PID)
+    started = process_start(os.getpid())
     with open(path, 'w') as f:
-        f.write('%d\n%s\n' % (os.getpid(), script))
+        f.write('%d\n%s\n%s\n' % (os.getpid(), script,
+                                   '' if started is None else started))
 
     def release():
         if live_run(output_dir) == os.getpid():

@@ -232,9 +232,10 @@ def _sleeper(tag):
 
 def test_a_running_case_holds_its_output_directory(tmp_path):
     """A second run in the directory of a live one is refused by name; a
-    dead process, or a live one running something else (a process id
-    reused), does not hold it; the run gives it back."""
-    from sph_dem.checkpoint import claim_output_dir, live_run
+    dead process, or a live one that started at another time or runs
+    something else (a process id reused), does not hold it; the run gives
+    it back."""
+    from sph_dem.checkpoint import claim_output_dir, live_run, process_start
     out = str(tmp_path)
     release = claim_output_dir(out, 'stirred_tank_mixing')
     assert live_run(out) == os.getpid()
@@ -251,6 +252,13 @@ def test_a_running_case_holds_its_output_directory(tmp_path):
         with open(os.path.join(out, 'run.pid'), 'w') as f:
             f.write('%d\nstirred_tank_3d\n' % other.pid)
         assert live_run(out) is None
+        # As claim_output_dir writes it: with the start time.
+        for started, held in ((process_start(other.pid), True),
+                              (process_start(other.pid) - 1, False)):
+            with open(os.path.join(out, 'run.pid'), 'w') as f:
+                f.write('%d\nstirred_tank_mixing\n%d\n'
+                        % (other.pid, started))
+            assert (live_run(out) == other.pid) == held
     finally:
         other.kill()
         other.wait()
