@@ -100,6 +100,20 @@ class PlaneWall:
                              % (self.point,))
 
 
+def named_groups(groups, stage):
+    """Name each group after its stage and place in it.
+
+    PySPH names an unnamed ``Group`` 'Group_<n>' with a counter global to
+    the process, and the name is written into the generated code that PySPH
+    caches by its text. The same scheme built again in one process (the
+    test suite, a benchmark comparing two set-ups) thus got other names and
+    compiled again, and which ones hit the cache depended on what ran
+    before; with names of their own they are compiled once."""
+    for k, group in enumerate(groups):
+        group.name = '%s_%d' % (stage, k)
+    return groups
+
+
 @dataclass(frozen=True)
 class ContactModel:
     """DEM contact settings of a scene.
@@ -385,10 +399,11 @@ class SPHDEMScheme(Scheme):
     # ------------------------------------------------------------------
     # Equations
     def get_equations(self):
-        forces = self._force_stage()
+        forces = named_groups(self._force_stage(), 'forces')
         if not self.fluids:
             return forces
-        return MultiStageEquations([self._continuity_stage(), forces])
+        return MultiStageEquations([
+            named_groups(self._continuity_stage(), 'continuity'), forces])
 
     def _continuity_stage(self):
         sources = self.fluids + self.walls + self.rigid_bodies

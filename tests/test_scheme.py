@@ -3,7 +3,7 @@ before anything is compiled."""
 
 import pytest
 
-from sph_dem.scheme import SPHDEMScheme
+from sph_dem.scheme import ContactModel, SPHDEMScheme
 
 FULL = dict(rho0=1000.0, c0=20.0, h0=0.01, nu=1e-6, alpha=0.1, delta=0.1,
             gravity=(0.0, -9.81, 0.0))
@@ -106,3 +106,22 @@ def test_time_step_limits_are_dimensionally_correct():
     assert s.time_step() == pytest.approx(min(limits.values()))
     assert make(nu=0.0, gravity=(0, 0, 0)).time_step() == \
         pytest.approx(0.25 * 0.01 / 22.0)
+
+
+def test_a_scheme_built_again_names_its_groups_alike():
+    """The same scheme built twice in one process, with other groups made
+    in between (PySPH numbers unnamed groups with a global counter), has
+    the same group names, so its generated code is the same text and
+    PySPH's cache is hit instead of compiling again."""
+    from pysph.sph.equation import Group
+
+    def group_names(scheme):
+        equations = scheme.get_equations()
+        stages = getattr(equations, 'groups', [equations])
+        return [g.name for stage in stages for g in stage]
+    first = group_names(make())
+    Group(equations=[])
+    assert group_names(make()) == first
+    assert first == ['continuity_0', 'forces_0', 'forces_1', 'forces_2']
+    dem = SPHDEMScheme(dim=3, spheres=['s'], contact=ContactModel())
+    assert group_names(dem) == ['forces_0']
