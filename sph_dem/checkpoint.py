@@ -206,8 +206,9 @@ def live_run(output_dir):
         pass
     # A process id can be reused, by any process once the machine has
     # started again: the start time tells them apart, else the script.
-    if started and process_start(pid) is not None:
-        return pid if process_start(pid) == int(started) else None
+    now = process_start(pid)
+    if started and now is not None:
+        return pid if now == int(started) else None
     try:
         with open('/proc/%d/cmdline' % pid, 'rb') as f:
             if script.encode() not in f.read():

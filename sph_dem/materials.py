@@ -53,13 +53,18 @@ def hertz_contact_time(E_star, R_star, m_star, v):
     return 2.868 * (m_star ** 2 / (R_star * E_star ** 2 * v)) ** 0.2
 
 
-def pair_contact_times(E_star, radius, mass, v):
-    """:func:`hertz_contact_time` of every pair of the kinds of spheres
-    (arrays ``radius``, ``mass``, one entry a kind), as a matrix."""
+def pair_effective(radius, mass):
+    """Effective radius R* and mass m* of every pair of the kinds of
+    spheres (arrays ``radius``, ``mass``, one entry a kind), as matrices."""
     r_i, r_j = radius[:, None], radius[None, :]
     m_i, m_j = mass[:, None], mass[None, :]
-    return hertz_contact_time(E_star, r_i * r_j / (r_i + r_j),
-                              m_i * m_j / (m_i + m_j), v)
+    return r_i * r_j / (r_i + r_j), m_i * m_j / (m_i + m_j)
+
+
+def pair_contact_times(E_star, radius, mass, v):
+    """:func:`hertz_contact_time` of every pair of the kinds of spheres, as
+    a matrix."""
+    return hertz_contact_time(E_star, *pair_effective(radius, mass), v)
 
 
 def hertz_max_overlap(E_star, R_star, m_star, v):

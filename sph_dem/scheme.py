@@ -37,7 +37,8 @@ from .integrator import (FluidStep, KickDriftKickIntegrator, MemberStep,
                          RigidBodyKDKIntegrator, SphereStep)
 from .materials import (Material, effective_modulus, hertz_contact_time,
                         hertz_max_overlap, hertz_damping_coefficient,
-                        pair_contact_times, tangential_damping_coefficient)
+                        pair_contact_times, pair_effective,
+                        tangential_damping_coefficient)
 from .timestep import describe_time_step, fluid_time_step_limits
 from .validation import (require_choice, require_non_negative,
                          require_positive)
@@ -98,6 +99,12 @@ class PlaneWall:
         if np.asarray(self.point, float).shape != (3,):
             raise ValueError('PlaneWall point must be a 3-vector, got %r'
                              % (self.point,))
+
+
+def contact_substeps_for(dt, contact_step):
+    """Contact sub-steps in a step ``dt``: as many as keep each within the
+    contact step."""
+    return max(1, int(np.ceil(dt / contact_step - 1e-9)))
 
 
 def named_groups(groups, stage):
@@ -354,11 +361,10 @@ class SPHDEMScheme(Scheme):
         c = self.contact
         soft = Material(pa.E.min(), pa.poisson[np.argmin(pa.E)])
         rad, m = np.unique(np.column_stack([pa.rad, pa.m]), axis=0).T
-        r_i, r_j = rad[:, None], rad[None, :]
-        m_i, m_j = m[:, None], m[None, :]
+        r_star, m_star = pair_effective(rad, m)
         worst = np.max(hertz_max_overlap(
-            effective_modulus(soft, soft), r_i * r_j / (r_i + r_j),
-            m_i * m_j / (m_i + m_j), c.v_max) / np.minimum(r_i, r_j))
+            effective_modulus(soft, soft), r_star, m_star, c.v_max) /
+            np.minimum(rad[:, None], rad[None, :]))
         if c.planes:
             worst = max(worst, np.max(hertz_max_overlap(
                 effective_modulus(soft, c.wall_material), rad, m,
@@ -567,7 +573,7 @@ class SPHDEMScheme(Scheme):
         for bodies in self.bodies:
             if bodies.contact_step is None:
                 continue
-            n = max(1, int(np.ceil(dt / bodies.contact_step - 1e-9)))
+            n = contact_substeps_for(dt, bodies.contact_step)
             if n != bodies.substeps:
                 bodies.substeps = n
                 print('sph_dem: --timestep %.4e s: %d body contact '
@@ -631,8 +637,8 @@ class SPHDEMScheme(Scheme):
                 dt_contact = contact.time_step(bodies)
                 if contact_substeps and self.fluids:
                     bodies.contact_step = dt_contact
-                    bodies.substeps = max(1, int(np.ceil(
-                        self.solver.dt / dt_contact - 1e-9)))
+                    bodies.substeps = contact_substeps_for(self.solver.dt,
+                                                           dt_contact)
                 elif dt_contact < self.solver.dt:
                     self.solver.dt = dt_contact
                 print('sph_dem: body contact step %.4e s, %d sub-step(s) '
