@@ -48,7 +48,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from sph_dem.analysis import BodyHistory
-from sph_dem.app import StirredTankApplication
+from sph_dem.app import StirredTankApplication, draw_disks
 from sph_dem.geometry import (add_surface_layer, ball, box_union,
                               lattice_box, particle_array, round_bodies,
                               solid_body, still_water_tank, union)
@@ -191,10 +191,12 @@ class StirredTank3D(StirredTankApplication):
         colours = np.array(['tab:blue', 'tab:red'])[pop]
 
         def draw(axes, arrays):
+            """Side (x, y) and top (x, z) views: the spheres to scale and
+            coloured by population, the impeller black, the water line."""
             b, s = arrays['sphere_bodies'], arrays['impeller']
             for ax, (u, v, label) in zip(axes, ((b.x, b.y, 'side'),
                                                (b.x, b.z, 'top'))):
-                ax.scatter(u, v, s=10, c=colours)
+                draw_disks(ax, u, v, D, colours)
                 ax.set_xlim(0, LX)
                 ax.set_ylim(0, LZ if label == 'top' else TANK_HEIGHT)
                 ax.set_aspect('equal')

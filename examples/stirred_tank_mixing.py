@@ -55,7 +55,7 @@ Measured cases, cost and the fixes that made them run: docs/stirred_tank.md.
 import numpy as np
 
 from sph_dem.analysis import BodyHistory
-from sph_dem.app import StirredTankApplication
+from sph_dem.app import StirredTankApplication, draw_disks
 from sph_dem.geometry import (add_surface_layer, ball, box_union,
                               lattice_box, particle_array, round_bodies,
                               solid_body, still_water_tank, union)
@@ -264,15 +264,11 @@ class StirredTankMixing(StirredTankApplication):
         def draw(axes, arrays):
             """Fluid as dots, the stirrer black, the disks to scale and
             coloured by population (blue lower, red upper block)."""
-            from matplotlib.collections import EllipseCollection
             ax = axes[0]
             f, s, b = (arrays[k] for k in ('fluid', 'stirrer', 'disk_bodies'))
             ax.plot(f.x, f.y, ',', color='0.6')
             ax.plot(s.x, s.y, 's', ms=1, color='k')
-            ax.add_collection(EllipseCollection(
-                2 * radius, 2 * radius, 0.0, units='xy', offsets=np.c_[
-                    b.x, b.y], offset_transform=ax.transData,
-                facecolors=colours))
+            draw_disks(ax, b.x, b.y, 2 * radius, colours)
             ax.set_xlim(0, WIDTH)
             ax.set_ylim(0, 2 * DEPTH)
             ax.set_aspect('equal')

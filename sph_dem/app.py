@@ -314,6 +314,15 @@ class SPHDEMApplication(Application):
                              scheme=self.scheme_settings(), **extra)
 
 
+def draw_disks(ax, x, y, diameter, colours):
+    """Disks (or spheres seen in projection) of ``diameter`` at ``(x, y)``,
+    to the scale of the axes' data units, filled with ``colours``."""
+    from matplotlib.collections import EllipseCollection
+    ax.add_collection(EllipseCollection(
+        diameter, diameter, 0.0, units='xy', offsets=np.c_[x, y],
+        offset_transform=ax.transData, facecolors=colours))
+
+
 class StirredTankApplication(SPHDEMApplication):
     """What the stirred-tank examples (2D and 3D) share: particles (rigid
     bodies with body-level contact) stirred by a prescribed stirrer.
