@@ -28,6 +28,7 @@ Adds to PySPH's ``Application`` what every example needs:
 import atexit
 import os
 import time
+import warnings
 
 os.environ.setdefault('OMP_WAIT_POLICY', 'PASSIVE')
 
@@ -42,6 +43,12 @@ from .checkpoint import (check_same_options,  # noqa: E402
                          remove_outputs_after, restore_checkpoint,
                          write_checkpoint)
 from .validation import SimulationUnstable  # noqa: E402
+
+# PySPH 1.0b2 writes a property it does not output as a dataset with
+# neither data nor dtype, which h5py 3.16 deprecates: once per output, not a
+# fault of the run.
+warnings.filterwarnings('ignore', message='Creating a dataset without '
+                        'passing data or dtype', module='pysph.solver.output')
 
 
 class SPHDEMApplication(Application):
@@ -120,7 +127,17 @@ class SPHDEMApplication(Application):
         then copied into it (before the neighbour search is built), and the
         outputs written after it removed. A fresh start removes the outputs,
         records and checkpoint of an earlier run in the same directory."""
-        super()._create_particles(particle_factory, *args, **kw)
+        with warnings.catch_warnings(record=True) as caught:
+            super()._create_particles(particle_factory, *args, **kw)
+        # A rigid bodies' array holds one particle per body, for output and
+        # checkpoints, and is in no kernel sum: PySPH's warning that its h
+        # is 0 is not a fault of the scene. Other warnings are passed on.
+        zero_h = {"'h' for particle array '%s' is 0.0" % b.array.name
+                  for b in self.scheme.bodies}
+        for w in caught:
+            if str(w.message) not in zero_h:
+                warnings.warn_explicit(w.message, w.category, w.filename,
+                                       w.lineno)
         if not self.checkpointing:
             return
         if self.options.resume:

@@ -1,5 +1,7 @@
 """Rigid bodies: inertia, force and torque sums, free rotation, gravity."""
 
+import os
+
 import numpy as np
 import pytest
 from pysph.base.utils import get_particle_array
@@ -124,7 +126,22 @@ def test_free_brick_conserves_momentum_and_energy_over_100_turns(
 
 
 @pytest.mark.slow
-def test_thrown_brick_follows_the_parabola(run_example):
-    app = run_example('rigid_body_free_rotation', 'FreeRotation',
-                      '--gravity', '--rotations', '2')
-    assert read_results(app.output_dir)['errors']['trajectory_rel'] < 1e-10
+def test_thrown_brick_follows_the_parabola_without_spurious_warnings(
+        tmp_path):
+    """Run from the command line as a user runs it: the parabola, and
+    neither PySPH's warning that the bodies' array has h = 0 (it holds one
+    particle per body, in no kernel sum) nor h5py's deprecation of the empty
+    datasets PySPH writes at each output."""
+    import subprocess
+    import sys
+
+    from conftest import ROOT
+    out = str(tmp_path / 'brick')
+    proc = subprocess.run(
+        [sys.executable, os.path.join(ROOT, 'examples',
+                                      'rigid_body_free_rotation.py'),
+         '-q', '-d', out, '--gravity', '--rotations', '2'],
+        capture_output=True, text=True, check=True)
+    assert read_results(out)['errors']['trajectory_rel'] < 1e-10
+    assert "'h' for particle array" not in proc.stderr
+    assert 'without passing data or dtype' not in proc.stderr
