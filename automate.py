@@ -768,9 +768,12 @@ class StirredTankStudy(ResumableProblem):
     """Paper sections 6.6-6.7: the stirred-tank mixing study. Particle
     density (1050, 1500, 2500 and a mixed 1050/2500 population), size
     (radius ratio 1.2 between the blocks) and stirrer speed (1, 3, 5 m/s),
-    with the paddle and the impeller, to 11 s. Summary figure: the Lacey
-    index (mean over the last quarter of the run) against stirrer speed for
-    each population."""
+    with the paddle and the impeller, to 11 s. Summary figure: the Lacey,
+    segregation and layering indices and the fraction at rest (means over
+    the last quarter of the run, bars their standard deviation over it, from
+    the thinned series where a record is read) against stirrer speed for
+    each population, with what chance alone gives (the Lacey index's mean
+    and the layering index's spread over random relabellings)."""
     speeds = (1, 3, 5)
     populations = {'rho_1050': dict(density=1050),
                    'rho_1500': dict(density=1500),
@@ -785,6 +788,10 @@ class StirredTankStudy(ResumableProblem):
     # The impeller's shaft was raised from 5 D to 6 D: at 5 D its blade tips
     # squeezed disks lying on the floor (docs/stirred_tank.md).
     impeller_since = 'ab0f11971bd78c5f021726d8c641394f6bccc475'
+    # Disks in the lower and upper blocks of every case (the example's three
+    # columns of two 3 x 3 blocks; a test checks them against it): the
+    # random-relabelling references of the summary figure.
+    population_sizes = (27, 27)
 
     def get_name(self):
         return 'stirred_tank_study'
@@ -837,28 +844,28 @@ class StirredTankStudy(ResumableProblem):
                                             since=self.since_for(opts))
             if res is None or source.startswith('outdated'):
                 rows.append([name, not_run(case.input_path()) if res is None
-                             else 'not run', source or ''] + [''] * 11)
+                             else 'not run', source or ''] + [''] * 12)
                 continue
             if res['status'] != 'completed':
                 rows.append([name, res['status'], source,
-                             '%.0f' % res['run_time_s'],
-                             '', '', '', '', '', '', '', '', '',
-                             res.get('message', '')])
+                             '%.0f' % res['run_time_s']] + [''] * 10 +
+                            [res.get('message', '')])
                 continue
             e = res['errors']
-            series[name] = res['curves']['mixing']
+            m = series[name] = res['curves']['mixing']
             key = name.rsplit('_v', 1)[0]
-            final.setdefault(key, []).append((
-                opts['speed'], e['mean_lacey_last_quarter'],
-                e['mean_segregation_last_quarter'],
-                e['mean_layering_last_quarter'],
-                e['mean_resting_last_quarter']))
+            last = np.asarray(m['t']) >= 0.75 * m['t'][-1]
+            final.setdefault(key, []).append((opts['speed'], *(
+                (e['mean_%s_last_quarter' % k], np.std(np.asarray(m[k])[last]))
+                for k in ('lacey', 'segregation', 'layering', 'resting'))))
+            chance = e.get('mean_lacey_relabelled_sd_last_quarter')
             rows.append([name, res['status'], '%s (%s)' % (
                              source, short_version(res.get('code_version'))),
                          '%.0f' % res['run_time_s'],
                          '%.0f' % (res['run_time_s'] / res['t_final']),
                          '%.3f' % e['final_lacey_index'],
                          '%.3f' % e['mean_lacey_last_quarter'],
+                         '–' if chance is None else '%.3f' % chance,
                          '%.3f' % e['mean_segregation_last_quarter'],
                          '%.2f' % e['mean_layering_last_quarter'],
                          '%.2f' % e['final_suspended_fraction'],
@@ -875,15 +882,29 @@ class StirredTankStudy(ResumableProblem):
         fig, axes = plt.subplots(4, 1, figsize=(5, 10), sharex=True)
         labels = ('Lacey index', 'segregation index', 'layering index',
                   'fraction at rest')
-        for key, points in final.items():
+        for k, (key, points) in enumerate(final.items()):
             v, *indices = zip(*sorted(points))
+            # Each population a little aside, so that the bars stay apart.
+            v = np.asarray(v) + 0.03 * (k - 0.5 * (len(final) - 1))
             for a, values in zip(axes, indices):
-                a.plot(v, values, 'o-', label=key)
+                mean, sd = zip(*values)
+                a.errorbar(v, mean, yerr=sd, fmt='o-', capsize=3, label=key)
+        # What the indices read when chance alone assigns the populations
+        # (sph_dem.mixing.relabelling_spread): the Lacey index's mean and the
+        # layering index's standard deviation, both exact.
+        n_a, n_b = self.population_sizes
+        n = n_a + n_b
+        axes[0].axhline(n / (n - 1), color='0.5', ls='--', lw=0.8,
+                        label='random relabelling (mean)')
+        sd = np.sqrt(n / (n - 1) * (1 / n_a + 1 / n_b))
+        band = axes[2].axhspan(-sd, sd, color='0.85')
+        axes[2].legend([band], ['random relabelling (±1 s.d.)'], fontsize=7)
         for a, label in zip(axes, labels):
             a.set_ylabel(label)
         ax = axes[0]
         axes[-1].set_xlabel('stirrer speed [m/s]')
-        ax.set_title('means over the last quarter of each run', fontsize=9)
+        ax.set_title('means over the last quarter of each run, bars ±1 s.d. '
+                     'over it', fontsize=9)
         ax.legend(fontsize=7)
         fig.tight_layout()
         fig.savefig(self.output_path('lacey_vs_speed.png'), dpi=200)
@@ -892,7 +913,9 @@ class StirredTankStudy(ResumableProblem):
         write_table(self.output_path('table.md'),
                     ['case', 'status', 'from (code)', 'run time [s]',
                      'wall time per simulated s', 'final Lacey',
-                     'Lacey, last quarter', 'segregation, last quarter',
+                     'Lacey, last quarter',
+                     'Lacey s.d. of random relabellings, last quarter',
+                     'segregation, last quarter',
                      'layering, last quarter',
                      'off the floor at the end', 'at rest, last quarter',
                      'mean stirrer power from t = 0 [W/m]',

@@ -576,6 +576,9 @@ class StirredTankApplication(SPHDEMApplication):
                   'final_resting_fraction': float(metrics['resting'][-1]),
                   'mean_power_W': float(np.mean(st['power'])),
                   **self.stability(inside, dim)}
+        if 'lacey_relabelled_sd' in metrics:
+            errors['mean_lacey_relabelled_sd_last_quarter'] = float(np.mean(
+                np.asarray(metrics['lacey_relabelled_sd'])[last]))
         curves = {'mixing': {'t': t, **metrics},
                   'stirrer': {'t': st['t'], 'x': st['x'], 'v': st['v'],
                               'omega': st['omega'], 'power': st['power'],

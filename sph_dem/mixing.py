@@ -33,23 +33,25 @@ def _cell_index(positions, lo, hi, cells):
 def lacey_index(positions, is_a, lo, hi, cells):
     """Lacey mixing index of population A (``is_a`` True) against the rest,
     on ``cells`` cells per axis of the box [lo, hi]. Particles outside the
-    box count in the nearest cell."""
+    box count in the nearest cell. ``is_a`` of shape (k, n) gives the
+    indices of k labellings of the same particles at once (an array)."""
     is_a = np.asarray(is_a, bool)
-    p = is_a.mean()
-    if p in (0.0, 1.0):
+    p = is_a.mean(axis=-1)
+    if np.any((p == 0.0) | (p == 1.0)):
         raise ValueError('lacey_index: both populations must be present.')
     cell = _cell_index(positions, lo, hi, cells)
     n = np.bincount(cell)
-    a = np.bincount(cell, weights=is_a.astype(float), minlength=n.size)
-    occupied = n > 0
-    n, a = n[occupied], a[occupied]
+    occupied = np.flatnonzero(n)
+    n = n[occupied]
     if np.all(n == 1):
         raise ValueError('lacey_index: every occupied cell holds one '
                          'particle, so the index is 0/0; use fewer cells.')
-    variance = np.sum(n * (a / n - p) ** 2) / n.sum()
+    a = is_a @ (cell[:, None] == occupied[None, :]).astype(float)
+    variance = np.sum(n * (a / n - p[..., None]) ** 2, axis=-1) / n.sum()
     s0 = p * (1.0 - p)
     sr = s0 / n.mean()
-    return float((s0 - variance) / (s0 - sr))
+    index = (s0 - variance) / (s0 - sr)
+    return float(index) if index.ndim == 0 else index
 
 
 def dispersion(positions):
@@ -122,25 +124,60 @@ def layering_index(heights, is_a):
     return float((heights[is_a].mean() - heights[~is_a].mean()) / spread)
 
 
+def relabelling_spread(metric, is_a, draws=1000, seed=0):
+    r"""Mean and standard deviation of ``metric(labels)`` over ``draws``
+    random relabellings of the particles that keep the number in population
+    A: what the metric reads for the same positions when chance alone
+    decides the populations. A value within a standard deviation or two of
+    that mean does not tell the state from a random mixture.
+
+    Two are known exactly, for N particles, :math:`n_A` of them in A. The
+    Lacey index's mean is :math:`N/(N - 1)` for any positions and cells
+    (1.019 for 54 particles): with the cell counts fixed, a cell of
+    :math:`n_k` holds a hypergeometric share of A, of variance
+    :math:`p(1-p)(N-n_k)/(n_k(N-1))`, so that :math:`E\sigma^2 =
+    p(1-p)(C-1)/(N-1)` over :math:`C` occupied cells, against
+    :math:`\sigma_r^2 = p(1-p)C/N`. The layering index's standard
+    deviation is :math:`\sqrt{N/(N-1)\,(1/n_A + 1/n_B)}` for any heights
+    (0.2747 for 27 and 27), about a mean of 0."""
+    values = [metric(a) for a in random_relabellings(is_a, draws, seed)]
+    return float(np.mean(values)), float(np.std(values))
+
+
+def random_relabellings(is_a, draws, seed=0):
+    """``draws`` random permutations of the labels ``is_a``, as rows."""
+    rng = np.random.default_rng(seed)
+    is_a = np.asarray(is_a, bool)
+    return rng.permuted(np.broadcast_to(is_a, (draws, is_a.size)), axis=1)
+
+
 def mixing_series(positions, is_a, radius, lo, hi, cells, depth,
                   clearance=0.1, floor=0.0, up=1, velocities=None,
-                  rest_speed=None):
+                  rest_speed=None, relabel_draws=500):
     """The metrics above for each record of ``positions`` (shape
     ``(n_records, n, dim)``): Lacey index on ``cells`` over [lo, hi],
     spreads and mean height (axis ``up``), suspended fraction, the
     segregation of population A over ``depth`` and its layering; with
     ``velocities`` (the same shape) the fraction resting on the floor or in
-    a bed (:func:`resting_fraction`). Returns a dict of lists."""
+    a bed (:func:`resting_fraction`); and the standard deviation of the
+    Lacey index over ``relabel_draws`` random relabellings of each record
+    (``lacey_relabelled_sd``, to about 3 % with 500; their mean is
+    N / (N - 1), :func:`relabelling_spread`; 0 leaves it out). Returns a
+    dict of lists."""
     if velocities is not None and rest_speed is None:
         raise ValueError('mixing_series: velocities need rest_speed, the '
                          'speed below which a supported particle rests.')
     series = {k: [] for k in ('lacey', 'std_x', 'std_y', 'std_z', 'mean_up',
                               'suspended', 'resting', 'segregation',
-                              'layering')}
+                              'layering', 'lacey_relabelled_sd')}
     dim = np.shape(positions)[-1]
     for record, x in enumerate(positions):
         std, mean = dispersion(x)
         series['lacey'].append(lacey_index(x, is_a, lo, hi, cells))
+        if relabel_draws:
+            series['lacey_relabelled_sd'].append(float(np.std(lacey_index(
+                x, random_relabellings(is_a, relabel_draws, record), lo, hi,
+                cells))))
         for k, axis in enumerate('xyz'[:dim]):
             series['std_' + axis].append(float(std[k]))
         series['mean_up'].append(float(mean[up]))

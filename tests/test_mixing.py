@@ -99,7 +99,8 @@ def test_mixing_series_follows_a_segregated_bed_lifted_into_a_mixture():
     v = np.zeros((2, 4, 2))
     v[1, :, 1] = 0.5            # all lifted at 0.5 m/s
     s = mixing_series(np.stack([bed, mixed]), is_a, 0.1, (0, 0), (1, 2),
-                      (2, 1), depth=1.0, velocities=v, rest_speed=0.05)
+                      (2, 1), depth=1.0, velocities=v, rest_speed=0.05,
+                      relabel_draws=0)
     assert s['lacey'] == [0.0, pytest.approx(2.0)]
     assert s['suspended'] == [0.0, 1.0]
     assert s['resting'] == [1.0, 0.0]
@@ -107,6 +108,13 @@ def test_mixing_series_follows_a_segregated_bed_lifted_into_a_mixture():
     assert s['segregation'] == [pytest.approx(0.5), 0.0]
     assert s['layering'] == [0.0, 0.0]
     assert 'std_z' not in s
+    assert 'lacey_relabelled_sd' not in s
+    # Relabelled, 2 A among 4 in two cells of 2: 2 of the 6 labellings are
+    # pure (M = 0), 4 put one A in each cell (M = 2), in either record:
+    # mean 4/3 = N / (N - 1), sd sqrt(16/6 - 16/9) = 0.9428.
+    s = mixing_series(np.stack([bed, mixed]), is_a, 0.1, (0, 0), (1, 2),
+                      (2, 1), depth=1.0, relabel_draws=4000)
+    assert s['lacey_relabelled_sd'] == [pytest.approx(0.9428, rel=0.03)] * 2
 
 
 def test_layering_of_two_layers_a_thin_sheet_and_a_mixture():
@@ -122,3 +130,40 @@ def test_layering_of_two_layers_a_thin_sheet_and_a_mixture():
         assert layering_index(y, ~is_a) == pytest.approx(-np.sqrt(3),
                                                          rel=1e-5)
         assert abs(layering_index(y, np.arange(n) % 2 == 0)) < 2e-3
+
+
+def test_relabelling_gives_lacey_mean_n_over_n_minus_1_for_any_cells():
+    """Random relabellings of 54 particles, 27 in A: the Lacey index's mean
+    is N / (N - 1) = 54 / 53 by hand, on cells evenly filled and on cells
+    of 2 to 28 particles alike."""
+    from sph_dem.mixing import relabelling_spread
+    is_a = np.arange(54) < 27
+    even = _grid(3, 6)                                # 9 cells of 6
+    uneven = np.repeat(np.array([[0.5, 0.5], [1.5, 0.5], [2.5, 0.5],
+                                 [0.5, 1.5], [1.5, 1.5]]),
+                       [28, 12, 8, 4, 2], axis=0)
+    for x in (even, uneven):
+        mean, sd = relabelling_spread(
+            lambda a: lacey_index(x, a, [0, 0], [3, 3], 3), is_a,
+            draws=20000)
+        # 20000 draws: the mean's standard error is sd / 141 (sd < 0.5).
+        assert mean == pytest.approx(54 / 53, abs=4 * sd / 141)
+        assert 0.05 < sd < 0.5
+
+
+def test_relabelling_gives_layering_sd_by_hand_for_any_heights():
+    """sqrt(N / (N - 1) (1 / n_A + 1 / n_B)): 0.2747 for 27 and 27, 0.3134
+    for 40 and 14 (N = 54), about a mean of 0, for uniform and for bunched
+    heights alike."""
+    from sph_dem.mixing import layering_index, relabelling_spread
+    rng = np.random.default_rng(3)
+    for y in (rng.uniform(0, 1, 54), np.r_[np.zeros(50), np.ones(4)]):
+        for n_a, expected in ((27, 0.27472), (40, 0.31345)):
+            is_a = np.arange(54) < n_a
+            mean, sd = relabelling_spread(
+                lambda a: layering_index(y, a), is_a, draws=20000)
+            assert expected == pytest.approx(
+                np.sqrt(54 / 53 * (1 / n_a + 1 / (54 - n_a))), abs=5e-6)
+            # 20000 draws: the sd's relative standard error is 0.5 %.
+            assert sd == pytest.approx(expected, rel=0.02)
+            assert abs(mean) < 4 * sd / 141

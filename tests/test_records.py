@@ -262,3 +262,24 @@ def test_safeguard_comparison_reads_the_study_run_and_its_own(tmp_path,
     synthetic_paddle_run(surface, 5)
     problem.run()
     assert rows()[1][1].startswith('outdated run')
+
+
+def test_study_population_sizes_are_the_examples(tmp_path):
+    """``StirredTankStudy.population_sizes``, from which its summary figure
+    draws the random-relabelling references, are the disks of the example's
+    lower and upper blocks in every case of the study."""
+    import numpy as np
+    from conftest import load_example
+    sys.path.insert(0, ROOT)
+    import automate
+    module = load_example('stirred_tank_mixing')
+    study = automate.StirredTankStudy(str(tmp_path), str(tmp_path / 'fig'))
+    for name, opts in study._runs():
+        app = module.StirredTankMixing()
+        app.set_args(['-q', '-d', str(tmp_path / name)] + [
+            '--' + k.replace('_', '-') + ('' if v is None else '=%s' % v)
+            for k, v in opts.items()])
+        app._parse_command_line(force=True)
+        app._process_command_line()
+        _, pop = app.disk_centres()
+        assert tuple(np.bincount(pop)) == study.population_sizes, name

@@ -191,6 +191,14 @@ def test_stirred_tank_short_run_writes_its_study_outputs(run_example):
     assert 0.0 < e['fluid_volume_change_rel'] < 0.01
     mixing = res['curves']['mixing']
     assert mixing['lacey'][0] == pytest.approx(0.0, abs=1e-12)
+    # What chance reads for the start's cells (six of 3 disks, six of 6):
+    # a standard deviation of 0.0992 over 200,000 random relabellings; 500
+    # a record give it to about 3 %.
+    assert mixing['lacey_relabelled_sd'][0] == pytest.approx(0.0992,
+                                                             rel=0.12)
+    t = np.asarray(mixing['t'])
+    assert e['mean_lacey_relabelled_sd_last_quarter'] == pytest.approx(
+        np.mean(np.asarray(mixing['lacey_relabelled_sd'])[t >= 0.75 * t[-1]]))
     assert min(mixing['suspended']) == 1.0
     # Released at rest above the water: still at first, but on nothing, so
     # none rests; by 0.05 s they fall at 0.5 m/s, freely: g t^2 / 2.
