@@ -127,17 +127,20 @@ class SPHDEMApplication(Application):
         then copied into it (before the neighbour search is built), and the
         outputs written after it removed. A fresh start removes the outputs,
         records and checkpoint of an earlier run in the same directory."""
-        with warnings.catch_warnings(record=True) as caught:
-            super()._create_particles(particle_factory, *args, **kw)
-        # A rigid bodies' array holds one particle per body, for output and
-        # checkpoints, and is in no kernel sum: PySPH's warning that its h
-        # is 0 is not a fault of the scene. Other warnings are passed on.
-        zero_h = {"'h' for particle array '%s' is 0.0" % b.array.name
-                  for b in self.scheme.bodies}
-        for w in caught:
-            if str(w.message) not in zero_h:
-                warnings.warn_explicit(w.message, w.category, w.filename,
-                                       w.lineno)
+        caught = []
+        try:
+            with warnings.catch_warnings(record=True) as caught:
+                super()._create_particles(particle_factory, *args, **kw)
+        finally:
+            # A rigid bodies' array holds one particle per body, for output
+            # and checkpoints, and is in no kernel sum: PySPH's warning that
+            # its h is 0 is not a fault of the scene. Others are passed on.
+            zero_h = {"'h' for particle array '%s' is 0.0" % b.array.name
+                      for b in self.scheme.bodies}
+            for w in caught:
+                if str(w.message) not in zero_h:
+                    warnings.warn_explicit(w.message, w.category, w.filename,
+                                           w.lineno)
         if not self.checkpointing:
             return
         if self.options.resume:

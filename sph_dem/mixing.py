@@ -46,7 +46,13 @@ def lacey_index(positions, is_a, lo, hi, cells):
     if np.all(n == 1):
         raise ValueError('lacey_index: every occupied cell holds one '
                          'particle, so the index is 0/0; use fewer cells.')
-    a = is_a @ (cell[:, None] == occupied[None, :]).astype(float)
+    # A's count in each occupied cell, for each labelling (row).
+    rows = is_a.reshape(-1, is_a.shape[-1])
+    slot = np.arange(len(rows))[:, None] * occupied.size + np.searchsorted(
+        occupied, cell)
+    a = np.bincount(slot.ravel(), weights=rows.ravel().astype(float),
+                    minlength=len(rows) * occupied.size)
+    a = a.reshape(is_a.shape[:-1] + occupied.shape)
     variance = np.sum(n * (a / n - p[..., None]) ** 2, axis=-1) / n.sum()
     s0 = p * (1.0 - p)
     sr = s0 / n.mean()
