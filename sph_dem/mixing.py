@@ -167,7 +167,7 @@ def mixing_series(positions, is_a, radius, lo, hi, cells, depth,
     ``velocities`` (the same shape) the fraction resting on the floor or in
     a bed (:func:`resting_fraction`); and the standard deviation of the
     Lacey index over ``relabel_draws`` random relabellings of each record
-    (``lacey_relabelled_sd``, to about 3 % with 500; their mean is
+    (``lacey_relabelled_sd``, to about 4 % with 500; their mean is
     N / (N - 1), :func:`relabelling_spread`; 0 leaves it out). Returns a
     dict of lists."""
     if velocities is not None and rest_speed is None:

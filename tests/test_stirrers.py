@@ -193,7 +193,7 @@ def test_stirred_tank_short_run_writes_its_study_outputs(run_example):
     assert mixing['lacey'][0] == pytest.approx(0.0, abs=1e-12)
     # What chance reads for the start's cells (six of 3 disks, six of 6):
     # a standard deviation of 0.0992 over 200,000 random relabellings; 500
-    # a record give it to about 3 %.
+    # a record give it to about 4 %.
     assert mixing['lacey_relabelled_sd'][0] == pytest.approx(0.0992,
                                                              rel=0.12)
     t = np.asarray(mixing['t'])
