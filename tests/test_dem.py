@@ -77,6 +77,11 @@ def evaluated():
         pa.add_property('tw_x', stride=1)
         pa.add_property('tw_y', stride=1)
         pa.add_property('tw_z', stride=1)
+    # Stale forces and torques from an earlier step: DEMBodyForce must set
+    # them (to the weight and zero), not add to them.
+    for pa in arrays.values():
+        for prop in ('fx', 'fy', 'fz', 'tx', 'ty', 'tz'):
+            pa.get(prop, only_real_particles=False)[:] = 123.0
     ev = SPHEvaluator(list(arrays.values()), groups, dim=3,
                       kernel=CubicSpline(dim=3))
     ev.evaluate(t=0.0, dt=DT)

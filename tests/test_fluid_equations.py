@@ -69,6 +69,14 @@ def evaluated():
         Group([AdamiWallState('wall_state', ['src'], rho0=RHO0, c0=C0,
                               gx=G[0], gy=G[1], gz=G[2])]),
     ]
+    # Stale rates from an earlier step where an equation must reset them:
+    # the pressure gradient its accelerations, the continuity equation the
+    # density rate.
+    for pa in arrays:
+        if pa.name in ('pressure', 'pressure_gravity'):
+            pa.au[:], pa.av[:], pa.aw[:] = 123.0, 123.0, 123.0
+        if pa.name == 'continuity':
+            pa.arho[:] = 123.0
     ev = SPHEvaluator(arrays, groups, dim=2, kernel=KERNEL)
     ev.evaluate()
     return {pa.name: pa for pa in arrays}

@@ -23,11 +23,14 @@ def test_lacey_is_zero_when_every_cell_is_pure(dim):
 
 
 def test_lacey_is_one_for_a_random_mixture():
+    """200,000 particles, 30 % A at random, on 100 cells: N / (N - 1) =
+    1.000005 by hand (relabelling_spread), whose spread over relabellings is
+    7.5e-5 (measured, 200 draws); this draw reads 1.0000505."""
     rng = np.random.default_rng(1)
     x = rng.uniform(0, 1, (200000, 2))
     is_a = rng.uniform(size=len(x)) < 0.3
     assert lacey_index(x, is_a, [0, 0], [1, 1], 10) == \
-        pytest.approx(1.0, abs=0.03)
+        pytest.approx(200000 / 199999, abs=3e-4)
 
 
 def test_lacey_by_hand():
@@ -120,7 +123,8 @@ def test_mixing_series_follows_a_segregated_bed_lifted_into_a_mixture():
 def test_layering_of_two_layers_a_thin_sheet_and_a_mixture():
     """Two equal uniform layers, A on top: sqrt(3) by hand (centroids H/2
     apart, sigma = H / sqrt(12)), whatever the thickness H or the height of
-    the cloud; A below: -sqrt(3); alternating rows: about 0."""
+    the cloud; A below: -sqrt(3); alternating rows: -sqrt(12 / (n^2 - 1)),
+    about 0."""
     from sph_dem.mixing import layering_index
     n = 2000
     for H, base in ((1.0, 0.0), (0.05, 3.0)):
@@ -129,7 +133,10 @@ def test_layering_of_two_layers_a_thin_sheet_and_a_mixture():
         assert layering_index(y, is_a) == pytest.approx(np.sqrt(3), rel=1e-5)
         assert layering_index(y, ~is_a) == pytest.approx(-np.sqrt(3),
                                                          rel=1e-5)
-        assert abs(layering_index(y, np.arange(n) % 2 == 0)) < 2e-3
+        # Alternating rows, A one spacing below B: -(H / n) / sigma with
+        # sigma = H sqrt(n^2 - 1) / (n sqrt(12)).
+        assert layering_index(y, np.arange(n) % 2 == 0) == pytest.approx(
+            -np.sqrt(12.0 / (n * n - 1)), rel=1e-9)
 
 
 def test_relabelling_gives_lacey_mean_n_over_n_minus_1_for_any_cells():
