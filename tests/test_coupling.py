@@ -344,9 +344,9 @@ def test_neutral_body_in_still_water(run_example):
     app = run_example('body_in_still_water', 'BodyInStillWater', '--dx',
                       '0.02')
     e = read_results(app.output_dir)['errors']
-    assert e['buoyancy_rel'] < 1e-3
+    assert e['buoyancy_rel'] < 2e-4
     assert e['drift_over_D'] <= 0.01
-    assert e['max_angle_rad'] < 1e-9
+    assert e['max_angle_rad'] < 1e-11
 
 
 @pytest.mark.slow
@@ -371,7 +371,7 @@ def test_light_disk_sinks_at_the_study_resolution(run_example):
                       'disk', '--ratio', '1.05', '--dx', '0.02', '--settle',
                       '0.5', '--tf', '1.0')
     e = read_results(app.output_dir)['errors']
-    assert e['final_vertical_velocity'] < -0.025
+    assert e['final_vertical_velocity'] == pytest.approx(-0.034, abs=0.004)
     assert e['fluid_inside_body'] == 0
     # Nearly at its terminal speed, the disk's weight is 1.05 buoyancies.
     assert 0.03 < e['buoyancy_rel'] < 0.06
@@ -575,9 +575,9 @@ def test_contact_substeps_give_the_single_rate_result():
     single steps of 6 us, and the requested restitution."""
     fine = _collide(1, 6e-6)
     sub = _collide(50, 5e-4)
-    for b in (fine, sub):
-        assert b.v[0, 0] - b.v[1, 0] == pytest.approx(-0.7 * 1.0, rel=0.03)
-    np.testing.assert_allclose(sub.v, fine.v, atol=2e-3)
+    for b in (fine, sub):       # measured 0.6998 and 0.7007
+        assert b.v[0, 0] - b.v[1, 0] == pytest.approx(-0.7 * 1.0, rel=3e-3)
+    np.testing.assert_allclose(sub.v, fine.v, atol=1e-3)   # 4.2e-4
     np.testing.assert_allclose(sub.x, fine.x, atol=2e-6)
     # The same 0.5 ms step without sub-steps does not resolve the contact:
     # the disks fly apart faster than they came.
@@ -739,7 +739,7 @@ def test_contact_substeps_move_the_added_mass_of_an_immersed_body():
     sub = _collide_immersed(50, 5e-4)
     assert fine.v[1, 0] - fine.v[0, 0] > 0.3       # they have rebounded
     assert sub.x[1, 0] - sub.x[0, 0] > 0.02         # and are apart
-    np.testing.assert_allclose(sub.v, fine.v, atol=1e-3)
+    np.testing.assert_allclose(sub.v, fine.v, atol=5e-4)   # 2.2e-4
     np.testing.assert_allclose(sub.x, fine.x, atol=2e-6)
     # After the contact the bodies fall with g M / (M + B) = g / 2.
     np.testing.assert_allclose(sub.F_members[:, 0], -0.01 * (-9.81 / 2),

@@ -257,17 +257,24 @@ def test_scene_with_spheres_needs_a_contact_model():
 
 @pytest.mark.slow
 def test_chung_ooi_normal_impact(run_example):
+    """Peak overlap, peak force and contact time against Hertz theory, 3D
+    and 2D: measured 1.2e-4 to 2.9e-4 (relative)."""
     for dim, extra in ((3, []), (2, ['--dim', '2'])):
         app = run_example('dem_normal_impact', 'NormalImpact', *extra)
         from sph_dem.analysis import read_results
         err = read_results(app.output_dir)['errors']
         for name in ('overlap_max_rel', 'force_max_rel', 'contact_time_rel'):
-            assert err[name] < 0.01, (dim, name, err[name])
+            assert err[name] < 1e-3, (dim, name, err[name])
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize('e', [0.1, 0.3, 0.5, 0.7, 0.9])
-def test_measured_restitution(tmp_path, e):
+@pytest.mark.parametrize('e, tol', [(0.1, 0.02), (0.3, 0.01), (0.5, 0.006),
+                                    (0.7, 0.004), (0.9, 0.002)])
+def test_measured_restitution(tmp_path, e, tol):
+    """The rebound of two spheres at 0.1 and 10 m/s: the damping gives the
+    requested restitution, a little low in discrete time (measured 0.7-1.1 %
+    at e = 0.1, 0.4-0.55 % at 0.3, 0.2-0.3 % at 0.5, 0.12-0.16 % at 0.7,
+    0.05 % at 0.9)."""
     from sph_dem.analysis import read_results
     for speed in (0.05, 5.0):       # relative impact speeds 0.1 and 10 m/s
         app = load_example('dem_normal_impact').NormalImpact()
@@ -275,7 +282,7 @@ def test_measured_restitution(tmp_path, e):
         app.run(['-q', '-d', out, '--restitution', str(e), '--speed',
                  str(speed)])
         res = read_results(out)
-        assert res['restitution_measured'] == pytest.approx(e, rel=0.02)
+        assert res['restitution_measured'] == pytest.approx(e, rel=tol)
 
 
 @pytest.mark.slow
@@ -284,9 +291,11 @@ def test_kharaz_oblique_impact(run_example):
     app = run_example('dem_oblique_impact', 'ObliqueImpact')
     res = read_results(app.output_dir)
     assert res['errors']['omega_rms_rel_peak_lethe'] <= 0.05
-    assert res['errors']['omega_rms_rel_peak_experiment'] <= 0.15
+    # Measured 0.033 against Lethe, 0.053 against the experiment, and the
+    # normal restitution 0.98 to 2.3e-5 at every angle.
+    assert res['errors']['omega_rms_rel_peak_experiment'] <= 0.08
     e_n = res['curves']['normal_restitution_vs_angle']['e_n']
-    assert np.allclose(e_n, 0.98, rtol=0.01)
+    assert np.allclose(e_n, 0.98, rtol=1e-4)
 
 
 @pytest.mark.slow
@@ -296,8 +305,9 @@ def test_sliding_sphere_ends_rolling(run_example, dim, ratio):
     app = run_example('dem_sliding_sphere', 'SlidingSphere', '--dim',
                       str(dim))
     res = read_results(app.output_dir)
-    assert res['final_speed_over_v0'] == pytest.approx(ratio, rel=0.01)
-    assert res['errors']['rolling_mismatch_rel'] < 0.01
+    # Measured: 5/7 and 2/3 to 1e-12, rolling without slip to 1e-16.
+    assert res['final_speed_over_v0'] == pytest.approx(ratio, rel=1e-9)
+    assert res['errors']['rolling_mismatch_rel'] < 1e-12
     assert res['errors']['mirror_asymmetry_rel'] < 1e-9
     spin = res['curves']['spin_vs_time']['wz_dem']
     assert spin[len(spin) // 10] < 0      # spins forwards from the start

@@ -74,7 +74,7 @@ def test_poiseuille_short_run_matches_series(run_example):
     res = read_results(app.output_dir)
     assert res['n_steps'] == 160
     assert res['n_particles'] == 12 * 20 + 2 * 3 * 12
-    assert res['errors']['linf_rel_t5'] < 0.03
+    assert res['errors']['linf_rel_t5'] < 0.01     # measured 0.0034
     curve = res['curves']['u_vs_y_t5']
     centre = np.interp(0.5, curve['y'], curve['u_sph'])
     assert centre == pytest.approx(
@@ -88,9 +88,9 @@ def test_hydrostatic_tank_coarse(run_example):
     app = run_example('hydrostatic_tank', 'HydrostaticTank', '--dx', '0.1',
                       '--tf', '1.5')
     errors = read_results(app.output_dir)['errors']
-    assert errors['bottom_pressure_rel'] < 0.02
+    assert errors['bottom_pressure_rel'] < 0.01    # measured 0.0063
     assert errors['spurious_speed_rel'] < 0.005
-    assert errors['surface_drift_rel'] < 0.01
+    assert errors['surface_drift_rel'] < 0.004     # measured 0.0017
 
 
 @pytest.mark.slow

@@ -121,8 +121,8 @@ def test_free_brick_conserves_momentum_and_energy_over_100_turns(
     app = run_example('rigid_body_free_rotation', 'FreeRotation')
     err = read_results(app.output_dir)['errors']
     assert err['angular_momentum_rel'] < 1e-12
-    assert err['kinetic_energy_rel'] < 1e-4      # measured 1.2e-5
-    assert err['orthonormality'] < 1e-10
+    assert err['kinetic_energy_rel'] < 3e-5      # measured 1.19e-5
+    assert err['orthonormality'] < 1e-13         # measured 1.3e-15
 
 
 @pytest.mark.slow
@@ -142,6 +142,6 @@ def test_thrown_brick_follows_the_parabola_without_spurious_warnings(
                                       'rigid_body_free_rotation.py'),
          '-q', '-d', out, '--gravity', '--rotations', '2'],
         capture_output=True, text=True, check=True)
-    assert read_results(out)['errors']['trajectory_rel'] < 1e-10
+    assert read_results(out)['errors']['trajectory_rel'] < 1e-12  # 1.8e-14
     assert "'h' for particle array" not in proc.stderr
     assert 'without passing data or dtype' not in proc.stderr

@@ -188,7 +188,7 @@ def test_stirred_tank_short_run_writes_its_study_outputs(run_example):
     assert e['largest_overlap_over_R'] == 0.0
     assert e['fluid_inside_stirrer'] == 0
     assert e['fluid_mass_change_rel'] == 0.0
-    assert 0.0 < e['fluid_volume_change_rel'] < 0.01
+    assert 0.0 < e['fluid_volume_change_rel'] < 2e-4   # measured 3.8e-5
     mixing = res['curves']['mixing']
     assert mixing['lacey'][0] == pytest.approx(0.0, abs=1e-12)
     # What chance reads for the start's cells (six of 3 disks, six of 6):
@@ -275,8 +275,11 @@ def test_stirred_tank_surface_guard_gives_disks_and_paddle_their_surface(
     xy = np.c_[paddle.x, paddle.y]
     to_face = np.minimum(xy - lo, hi - xy).min(axis=1)
     edge = paddle.depth > 0
-    assert edge.sum() > 0
+    # The paddle is 5 x 34 members at D/dx = 5: the outer ring holds
+    # 2 (5 + 34) - 4 = 74, each half a spacing inside its nearest face.
+    assert edge.sum() == 74
     np.testing.assert_allclose(paddle.depth[edge], to_face[edge], atol=1e-9)
+    np.testing.assert_allclose(paddle.depth[edge], 0.5 * app.dx, rtol=1e-9)
     assert ('SurfaceRepulsion', 'fluid', ('disks', 'stirrer')) in \
         equation_rows(app.scheme)
 
