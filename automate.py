@@ -141,13 +141,18 @@ class CaseTask(PySPHTask):
       :func:`sph_dem.checkpoint.claim_output_dir`): started again, it would
       remove that run's newer outputs;
     - a case that stopped on a check (``results.json`` says ``unstable``)
-      with the code that runs now: run again, it would stop again, hours
-      later. Once the code has changed, it is run again from the start;
+      with the code that runs now, or with code that contains ``since``
+      (the last change of the case's model, set by its problem): run again,
+      it would stop again, hours later. Once the code has changed (or, with
+      ``since``, the model), it is run again from the start; removing its
+      ``results.json`` forces that;
     - a case whose run completed (its ``.info`` says so) and wrote
       ``results.json``, though its post-processing failed after that
       (automan then sees an error): run again, it would start from zero.
       ``python examples/<script>.py --post-process <dir>`` redoes the rest.
     """
+
+    since = None
 
     def _is_done(self):
         pid = live_run(self.output_dir)
@@ -159,8 +164,10 @@ class CaseTask(PySPHTask):
         if os.path.exists(path):
             with open(path) as f:
                 res = json.load(f)
-            if res.get('status') == 'unstable' and \
-                    res.get('code_version') == git_version():
+            made = res.get('code_version')
+            if res.get('status') == 'unstable' and (
+                    made == git_version() or self.since is not None and
+                    made_since(made, self.since)):
                 print('automate: %s stopped on a check with this code (%s); '
                       'not run again until the code changes.'
                       % (self.output_dir, res.get('message', '')))
@@ -177,6 +184,18 @@ class ResumableProblem(PySPHProblem):
     """A problem whose cases run for hours, checkpoint and resume
     (:func:`resume_if_stopped`, :class:`CaseTask`)."""
     task_cls = CaseTask
+
+    def case_since(self, name):
+        """The last change of case ``name``'s model (a commit), or None:
+        a case that stopped on a check with code since then is not run
+        again (:class:`CaseTask`)."""
+        return None
+
+    def get_requires(self):
+        requires = super().get_requires()
+        for task_name, task in requires:
+            task.since = self.case_since(task_name.split('.', 1)[1])
+        return requires
 
 
 def write_table(path, header, rows):
@@ -800,6 +819,9 @@ class StirredTankStudy(ResumableProblem):
         """The oldest code whose results a case with ``opts`` may use."""
         return self.impeller_since if opts['stirrer'] == 'impeller' \
             else self.since
+
+    def case_since(self, name):
+        return self.since_for(dict(self._runs())[name])
 
     def _runs(self):
         for stirrer in ('paddle', 'impeller'):

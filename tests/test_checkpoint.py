@@ -269,9 +269,10 @@ def test_a_running_case_holds_its_output_directory(tmp_path):
 
 def test_automate_leaves_running_cases_and_repeated_stops_alone(tmp_path):
     """automan's task of a case counts as done while the case runs in
-    another process, when it stopped on a check with the code of now
-    (stopped with other code, it is run again), and when its run completed
-    though its post-processing failed."""
+    another process, when it stopped on a check with the code of now or
+    with code since the case's last model change (stopped with other code,
+    it is run again), and when its run completed though its
+    post-processing failed."""
     import json
     import sys
 
@@ -297,6 +298,23 @@ def test_automate_leaves_running_cases_and_repeated_stops_alone(tmp_path):
             {'status': 'unstable', 'message': 'overlap', 'code_version':
              version}))
         assert task._is_done() == done
+    # With the case's last model change (since), a stop made by code that
+    # contains it counts too, and one made before it does not.
+    task.since = 'c6a603a91f12a7d5d5d0bdfdca659dd2e956177c'
+    for version, done in (('c6a603a91f12a7d5d5d0bdfdca659dd2e956177c', True),
+                          ('4566e1a3e0da34f78d27ec1458435ded6ee4d430', False)):
+        (out / 'results.json').write_text(json.dumps(
+            {'status': 'unstable', 'message': 'overlap', 'code_version':
+             version}))
+        assert task._is_done() == done
+    # The study gives each case its problem's since.
+    study = automate.StirredTankStudy(str(tmp_path / 'study'),
+                                      str(tmp_path / 'fig'))
+    study.setup()
+    since = {name.split('.', 1)[1]: t.since for name, t in
+             study.get_requires()}
+    assert since['paddle_size_ratio_1.2_v5'] == study.since
+    assert since['impeller_rho_1050_v5'] == study.impeller_since
     # A completed run whose post-processing failed after its results
     # (automan's job status: error) is not run again from zero.
     (out / 'results.json').write_text(json.dumps({'status': 'completed'}))
