@@ -1075,7 +1075,8 @@ class StirredTankResolution(ResumableProblem):
         ax_p.set_ylabel('paddle power, 0.05 s means [W/m]')
         ax_l.set_ylabel('Lacey index')
         ax_l.set_xlabel('t [s]')
-        ax_h.legend(fontsize=8)
+        if runs:
+            ax_h.legend(fontsize=8)
         fig.tight_layout()
         fig.savefig(self.output_path(fname), dpi=200)
         plt.close(fig)
@@ -1110,14 +1111,21 @@ class StirredTankResolution(ResumableProblem):
 
 
 class StirredTankSafeguard(StirredTankResolution):
-    """The no-penetration safeguard at the disks and the paddle: the
-    resolution study's case at D/dx = 5 (the study's resolution) and 6 with
-    the study's proximity form, from :class:`StirredTankResolution`, against
-    the surface form (``--body-guard surface``), this problem's cases; to
-    2 s, the columns' entry and the paddle's first stroke. The same table
-    and figure as the resolution study's, one row for each form and
-    resolution."""
+    """The no-penetration safeguard at the disks and the paddle, the study's
+    proximity form against the surface form (``--body-guard surface``):
+
+    - the first stroke: the resolution study's case at D/dx = 5 (the
+      study's resolution) and 6, from :class:`StirredTankResolution`, and
+      this problem's surface runs of it, to 2 s (the columns' entry and the
+      paddle's first stroke); the resolution study's table and figure, one
+      row for each form and resolution (``table.md``, ``safeguard.png``);
+    - the whole run: study cases (``whole_runs``) run to their end with the
+      surface form, each beside the study's own run; the study's
+      last-quarter measures with their spread over the last quarter and
+      over random relabellings (``whole_run.md``), and the mixing series of
+      both (``whole_run.png``)."""
     resolutions = (5, 6)
+    whole_runs = ('paddle_rho_1050_v3',)
 
     def get_name(self):
         return 'stirred_tank_safeguard'
@@ -1130,9 +1138,22 @@ class StirredTankSafeguard(StirredTankResolution):
                                  body_guard='surface', **self.case,
                                  **resume_if_stopped(path))
                       for n, path in zip(self.resolutions, paths)]
+        self.study = StirredTankStudy(self.sim_dir, self.out_dir)
+        runs = dict(self.study._runs())
+        self.whole = [(name, runs[name]) for name in self.whole_runs]
+        for name, opts in self.whole:
+            path = self.input_path(name + '_surface')
+            self.cases.append(Simulation(path, PY + 'stirred_tank_mixing.py',
+                                         job_info=JOB, body_guard='surface',
+                                         **opts, **resume_if_stopped(path)))
 
     def run(self):
         self.make_output_dir()
+        self.first_stroke()
+        self.whole_run()
+
+    def first_stroke(self):
+        """``table.md`` and ``safeguard.png``: the two forms to 2 s."""
         study = super().get_name()
         rows, runs = [], []
         for n, surface in zip(self.resolutions, self.cases):
@@ -1150,6 +1171,74 @@ class StirredTankSafeguard(StirredTankResolution):
         self.plot(runs, 'safeguard.png')
         write_table(self.output_path('table.md'), self.header('safeguard'),
                     rows)
+
+    def whole_run(self):
+        """``whole_run.md`` and ``whole_run.png``: each of ``whole_runs``
+        with the study's proximity form and with the surface form."""
+        study = self.study.get_name()
+        rows, series = [], []
+        cases = self.cases[len(self.resolutions):]
+        for (name, opts), surface in zip(self.whole, cases):
+            proximity = Simulation(os.path.join(self.sim_dir, study, name), '')
+            for form, problem, run_name, case, case_opts in [
+                    ('proximity', study, name, proximity, opts),
+                    ('surface', self.get_name(), name + '_surface', surface,
+                     dict(opts, body_guard='surface'))]:
+                label = '%s, %s' % (name, form)
+                res, source = record_or_results(
+                    problem, run_name, case, opts=case_opts,
+                    since=StirredTankStudy.since)
+                if res is None or res['status'] != 'completed' or \
+                        source.startswith('outdated'):
+                    rows.append([label, '%s, %s' % (source, res['status'])
+                                 if res else not_run(case.input_path())] +
+                                [''] * 10)
+                    continue
+                m, e = res['curves']['mixing'], res['errors']
+                last = np.asarray(m['t']) >= 0.75 * m['t'][-1]
+
+                def quarter(key):
+                    # The mean from the full series where the results have
+                    # it (a record's series are thinned), the spread from
+                    # the series.
+                    values = np.asarray(m[key])[last]
+                    return '%.2f ± %.2f' % (e.get(
+                        'mean_%s_last_quarter' % key, values.mean()),
+                        values.std())
+                chance = e.get('mean_lacey_relabelled_sd_last_quarter')
+                rows.append([
+                    label, '%s (%s)' % (source,
+                                        short_version(res['code_version'])),
+                    '%.0f' % res['run_time_s'], quarter('lacey'),
+                    '–' if chance is None else '%.3f' % chance,
+                    quarter('layering'), quarter('mean_up'),
+                    '%.2f' % e['final_suspended_fraction'],
+                    quarter('resting'), '%.0f' % e['mean_power_W'],
+                    '%.2g' % e['largest_overlap_over_R'],
+                    '%.2g' % e['fluid_volume_change_rel']])
+                series.append((label, m))
+        write_table(self.output_path('whole_run.md'),
+                    ['case, safeguard', 'from (code)', 'run time [s]',
+                     'Lacey, last quarter (mean ± s.d.)',
+                     'Lacey s.d. of random relabellings, last quarter',
+                     'layering, last quarter', 'mean height, last quarter [m]',
+                     'off the floor at the end', 'at rest, last quarter',
+                     'mean stirrer power from t = 0 [W/m]', 'max overlap / R',
+                     'fluid volume change'], rows)
+        panels = (('lacey', 'Lacey index'), ('layering', 'layering'),
+                  ('mean_up', "disks' mean height [m]"),
+                  ('suspended', 'off the floor'))
+        fig, axes = plt.subplots(len(panels), 1, figsize=(6, 9), sharex=True)
+        for ax, (key, ylabel) in zip(axes, panels):
+            for label, m in series:
+                ax.plot(m['t'], m[key], label=label)
+            ax.set_ylabel(ylabel)
+        if series:
+            axes[0].legend(fontsize=7)
+        axes[-1].set_xlabel('t [s]')
+        fig.tight_layout()
+        fig.savefig(self.output_path('whole_run.png'), dpi=200)
+        plt.close(fig)
 
 
 PROBLEMS = [PoiseuilleProfile, PoiseuilleErrorVsRunTime, HydrostaticPressure,

@@ -264,6 +264,68 @@ def test_safeguard_comparison_reads_the_study_run_and_its_own(tmp_path,
     assert rows()[1][1].startswith('outdated run')
 
 
+def synthetic_study_run(path, lacey, guard=None):
+    """A made-up completed run of the study's ``paddle_rho_1050_v3`` to 11
+    s: Lacey index ``lacey`` +- 0.1 alternately over the last quarter, mean
+    height 1 m, layering 0.2, none at rest, 0.9 off the floor."""
+    import os
+    import subprocess
+    head = subprocess.run(['git', 'rev-parse', 'HEAD'], cwd=ROOT,
+                          capture_output=True, text=True).stdout.strip()
+    t = [0.5 * k for k in range(23)]
+    res = {'status': 'completed', 'code_version': head, 'run_time_s': 4000,
+           't_final': 11.0,
+           'parameters': dict(stirrer='paddle', speed=3.0, density=1050.0,
+                              lid=True, body_guard=guard),
+           'errors': {'mean_lacey_last_quarter': lacey,
+                      'final_suspended_fraction': 0.9,
+                      'mean_power_W': 13000.0, 'largest_overlap_over_R': 0.0,
+                      'fluid_volume_change_rel': 0.004},
+           'curves': {'mixing': {
+               't': t, 'lacey': [lacey + 0.1 * (-1) ** k for k in range(23)],
+               'layering': [0.2] * 23, 'mean_up': [1.0] * 23,
+               'suspended': [0.9] * 23, 'resting': [0.0] * 23},
+               'stirrer': {'t': t}}}
+    os.makedirs(path, exist_ok=True)
+    with open(os.path.join(path, 'results.json'), 'w') as f:
+        json.dump(res, f)
+
+
+def test_safeguard_whole_run_sets_the_study_case_beside_its_surface_run(
+        tmp_path, monkeypatch):
+    """``StirredTankSafeguard``'s whole-run table: the study's run of
+    ``paddle_rho_1050_v3`` (proximity) and this problem's surface run of
+    it, each with its last-quarter Lacey index and spread; a surface run
+    without ``--body-guard surface`` is left out."""
+    sys.path.insert(0, ROOT)
+    import automate
+    monkeypatch.setattr(automate, 'RECORD_DIR', str(tmp_path / 'records'))
+    problem = automate.StirredTankSafeguard(str(tmp_path / 'outputs'),
+                                            str(tmp_path / 'figures'))
+    problem.setup()
+    assert problem.whole_runs == ('paddle_rho_1050_v3',)
+    surface = problem.cases[-1]
+    assert '--body-guard=surface' in surface.command
+    synthetic_study_run(str(tmp_path / 'outputs' / 'stirred_tank_study' /
+                            'paddle_rho_1050_v3'), 1.1)
+    synthetic_study_run(surface.input_path(), 0.9)
+    table = tmp_path / 'figures' / 'stirred_tank_safeguard' / 'whole_run.md'
+
+    def rows():
+        problem.run()
+        return [r.split(' | ') for r in table.read_text().splitlines()[2:]]
+    first, second = rows()
+    assert first[0] == '| paddle_rho_1050_v3, proximity'
+    assert second[1].startswith('outdated run')
+    synthetic_study_run(surface.input_path(), 0.9, guard='surface')
+    first, second = rows()
+    assert first[3:7] == ['1.10 ± 0.10', '–', '0.20 ± 0.00', '1.00 ± 0.00']
+    assert second[0] == '| paddle_rho_1050_v3, surface'
+    assert second[3] == '0.90 ± 0.10' and second[9] == '13000'
+    assert (tmp_path / 'figures' / 'stirred_tank_safeguard' /
+            'whole_run.png').exists()
+
+
 def test_study_population_sizes_are_the_examples(tmp_path):
     """``StirredTankStudy.population_sizes``, from which its summary figure
     draws the random-relabelling references, are the disks of the example's
