@@ -40,8 +40,15 @@ RECORD_DIR = os.path.join('docs', 'records')
 
 def same_options(res, opts):
     """Whether results were made with the case's options ``opts`` (automan
-    keyword arguments: None for a flag, given as True)."""
-    given = res.get('parameters', {})
+    keyword arguments: None for a flag, given as True). A scheme option
+    left out of the run's command line counts as the value the scheme ran
+    with, which results name under ``scheme`` (``sph_dem.app.
+    SCHEME_SETTINGS``): a run without ``--body-guard`` ran the example's
+    proximity form, and counts for a case that names it."""
+    given = dict(res.get('parameters', {}))
+    for k, v in res.get('scheme', {}).items():
+        if given.get(k) is None:
+            given[k] = v
     return all(given.get(k) == (True if v is None else v)
                for k, v in opts.items())
 
@@ -141,11 +148,12 @@ class CaseTask(PySPHTask):
       :func:`sph_dem.checkpoint.claim_output_dir`): started again, it would
       remove that run's newer outputs;
     - a case that stopped on a check (``results.json`` says ``unstable``)
-      with the code that runs now, or with code that contains ``since``
-      (the last change of the case's model, set by its problem): run again,
-      it would stop again, hours later. Once the code has changed (or, with
-      ``since``, the model), it is run again from the start; removing its
-      ``results.json`` forces that;
+      with the case's ``options`` (set by its problem) and with the code
+      that runs now, or with code that contains ``since`` (the last change
+      of the case's model, set by its problem): run again, it would stop
+      again, hours later. Once the options or the code have changed (or,
+      with ``since``, the model), it is run again from the start; removing
+      its ``results.json`` forces that;
     - a case whose run completed (its ``.info`` says so) and wrote
       ``results.json``, though its post-processing failed after that
       (automan then sees an error): run again, it would start from zero.
@@ -153,6 +161,7 @@ class CaseTask(PySPHTask):
     """
 
     since = None
+    options = {}
 
     def _is_done(self):
         pid = live_run(self.output_dir)
@@ -165,9 +174,10 @@ class CaseTask(PySPHTask):
             with open(path) as f:
                 res = json.load(f)
             made = res.get('code_version')
-            if res.get('status') == 'unstable' and (
-                    made == git_version() or self.since is not None and
-                    made_since(made, self.since)):
+            if res.get('status') == 'unstable' and \
+                    same_options(res, self.options) and (
+                        made == git_version() or self.since is not None and
+                        made_since(made, self.since)):
                 print('automate: %s stopped on a check with this code (%s); '
                       'not run again until the code changes.'
                       % (self.output_dir, res.get('message', '')))
@@ -193,8 +203,12 @@ class ResumableProblem(PySPHProblem):
 
     def get_requires(self):
         requires = super().get_requires()
+        options = {case.name: case.params for case in self.cases}
         for task_name, task in requires:
-            task.since = self.case_since(task_name.split('.', 1)[1])
+            name = task_name.split('.', 1)[1]
+            task.since = self.case_since(name)
+            task.options = {k: v for k, v in options[name].items()
+                            if k != 'resume'}
         return requires
 
 
@@ -840,8 +854,15 @@ class StirredTankStudy(ResumableProblem):
                     # alpha h c0 / 8, stays that of the 1 and 3 m/s cases
                     # (alpha = 0.1, c0 = 41.6 m/s), so that every speed
                     # stirs the same model fluid (docs/stirred_tank.md).
+                    # With the proximity form of the no-penetration
+                    # safeguard a fluid particle got into the paddle at 5
+                    # m/s (paddle_rho_1050_v5 at 6.0 s, as the paddle
+                    # braked before the end wall): the 5 m/s cases run the
+                    # surface form. StirredTankSafeguard runs cases with
+                    # the other form, to show what the choice changes.
                     lid = dict(lid=None) if stirrer == 'paddle' else {}
-                    fast = dict(c0=100, alpha=0.0416) if v >= 5 else {}
+                    fast = dict(c0=100, alpha=0.0416, body_guard='surface') \
+                        if v >= 5 else {}
                     yield '%s_%s_v%d' % (stirrer, pop, v), dict(
                         stirrer=stirrer, speed=v, **opts, **lid, **fast)
 
@@ -1120,12 +1141,14 @@ class StirredTankSafeguard(StirredTankResolution):
       paddle's first stroke); the resolution study's table and figure, one
       row for each form and resolution (``table.md``, ``safeguard.png``);
     - the whole run: study cases (``whole_runs``) run to their end with the
-      surface form, each beside the study's own run; the study's
-      last-quarter measures with their spread over the last quarter and
-      over random relabellings (``whole_run.md``), and the mixing series of
-      both (``whole_run.png``)."""
+      form the study does not use for them (the study runs the proximity
+      form at 1 and 3 m/s, the surface form at 5 m/s), each beside the
+      study's own run; the study's last-quarter measures with their spread
+      over the last quarter and over random relabellings
+      (``whole_run.md``), and the mixing series of both
+      (``whole_run.png``)."""
     resolutions = (5, 6)
-    whole_runs = ('paddle_rho_1050_v3',)
+    whole_runs = ('paddle_rho_1050_v3', 'paddle_rho_2500_v5')
 
     def get_name(self):
         return 'stirred_tank_safeguard'
@@ -1140,12 +1163,20 @@ class StirredTankSafeguard(StirredTankResolution):
                       for n, path in zip(self.resolutions, paths)]
         self.study = StirredTankStudy(self.sim_dir, self.out_dir)
         runs = dict(self.study._runs())
-        self.whole = [(name, runs[name]) for name in self.whole_runs]
-        for name, opts in self.whole:
-            path = self.input_path(name + '_surface')
+        # Each whole run: its name, the study's options, this problem's
+        # run name and options (the other form).
+        self.whole = []
+        for name in self.whole_runs:
+            opts = runs[name]
+            other = 'surface' if opts.get('body_guard', 'proximity') == \
+                'proximity' else 'proximity'
+            self.whole.append((name, opts, '%s_%s' % (name, other),
+                               dict(opts, body_guard=other)))
+        for _, _, run_name, opts in self.whole:
+            path = self.input_path(run_name)
             self.cases.append(Simulation(path, PY + 'stirred_tank_mixing.py',
-                                         job_info=JOB, body_guard='surface',
-                                         **opts, **resume_if_stopped(path)))
+                                         job_info=JOB, **opts,
+                                         **resume_if_stopped(path)))
 
     def run(self):
         self.make_output_dir()
@@ -1178,13 +1209,15 @@ class StirredTankSafeguard(StirredTankResolution):
         study = self.study.get_name()
         rows, series = [], []
         cases = self.cases[len(self.resolutions):]
-        for (name, opts), surface in zip(self.whole, cases):
-            proximity = Simulation(os.path.join(self.sim_dir, study, name), '')
-            for form, problem, run_name, case, case_opts in [
-                    ('proximity', study, name, proximity, opts),
-                    ('surface', self.get_name(), name + '_surface', surface,
-                     dict(opts, body_guard='surface'))]:
-                label = '%s, %s' % (name, form)
+        for (name, opts, own_name, own_opts), own in zip(self.whole, cases):
+            theirs = Simulation(os.path.join(self.sim_dir, study, name), '')
+            for problem, run_name, case, case_opts in sorted([
+                    (study, name, theirs, opts),
+                    (self.get_name(), own_name, own, own_opts)],
+                    key=lambda r: r[3].get('body_guard', 'proximity')):
+                label = '%s, %s%s' % (
+                    name, case_opts.get('body_guard', 'proximity'),
+                    " (the study's)" if problem == study else '')
                 res, source = record_or_results(
                     problem, run_name, case, opts=case_opts,
                     since=StirredTankStudy.since)

@@ -145,9 +145,10 @@ class StirredTankMixing(StirredTankApplication):
                               gravity=(0.0, -G, 0.0))
 
     def create_scheme(self):
-        # The study's cases ran with the safeguard by proximity at the
-        # bodies too; --body-guard surface runs the surface form, compared
-        # with it over the first 1.375 s in docs/stirred_tank.md.
+        # The safeguard by proximity at the bodies too, the form of the
+        # study's 1 and 3 m/s cases; --body-guard surface runs the surface
+        # form, that of its 5 m/s cases (automate.StirredTankStudy; the two
+        # compared in docs/stirred_tank.md).
         return SPHDEMScheme(dim=2, fluids=['fluid'], walls=['wall'],
                             rigid_bodies=['disks', 'stirrer'], rho0=RHO0,
                             c0=1.0, h0=1.0, nu=NU, alpha=0.1,

@@ -269,10 +269,10 @@ def test_a_running_case_holds_its_output_directory(tmp_path):
 
 def test_automate_leaves_running_cases_and_repeated_stops_alone(tmp_path):
     """automan's task of a case counts as done while the case runs in
-    another process, when it stopped on a check with the code of now or
-    with code since the case's last model change (stopped with other code,
-    it is run again), and when its run completed though its
-    post-processing failed."""
+    another process, when it stopped on a check with the case's options and
+    the code of now or code since the case's last model change (stopped
+    with other code or options, it is run again), and when its run
+    completed though its post-processing failed."""
     import json
     import sys
 
@@ -307,14 +307,28 @@ def test_automate_leaves_running_cases_and_repeated_stops_alone(tmp_path):
             {'status': 'unstable', 'message': 'overlap', 'code_version':
              version}))
         assert task._is_done() == done
-    # The study gives each case its problem's since.
+    # A stop with other options (the proximity form, left out of the
+    # command line) does not count for a case that now runs the surface
+    # form.
+    stop = {'status': 'unstable', 'message': 'inside', 'code_version':
+            git_version(), 'parameters': {'speed': 5.0, 'body_guard': None},
+            'scheme': {'body_guard': 'proximity'}}
+    (out / 'results.json').write_text(json.dumps(stop))
+    for options, done in (({'speed': 5}, True),
+                          ({'speed': 5, 'body_guard': 'proximity'}, True),
+                          ({'speed': 5, 'body_guard': 'surface'}, False)):
+        task.options = options
+        assert task._is_done() == done
+    # The study gives each case its problem's since and its options.
     study = automate.StirredTankStudy(str(tmp_path / 'study'),
                                       str(tmp_path / 'fig'))
     study.setup()
-    since = {name.split('.', 1)[1]: t.since for name, t in
-             study.get_requires()}
-    assert since['paddle_size_ratio_1.2_v5'] == study.since
-    assert since['impeller_rho_1050_v5'] == study.impeller_since
+    tasks = {name.split('.', 1)[1]: t for name, t in study.get_requires()}
+    assert tasks['paddle_size_ratio_1.2_v5'].since == study.since
+    assert tasks['impeller_rho_1050_v5'].since == study.impeller_since
+    assert tasks['paddle_rho_1050_v5'].options == dict(
+        stirrer='paddle', speed=5, density=1050, lid=None, c0=100,
+        alpha=0.0416, body_guard='surface')
     # A completed run whose post-processing failed after its results
     # (automan's job status: error) is not run again from zero.
     (out / 'results.json').write_text(json.dumps({'status': 'completed'}))

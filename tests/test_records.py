@@ -71,6 +71,21 @@ def test_results_with_other_options_are_neither_kept_nor_used(tmp_path,
         (new, 'run')
 
 
+def test_an_option_left_out_counts_as_what_the_scheme_ran_with():
+    """A run without ``--body-guard`` ran the proximity form (its results'
+    ``scheme``): it counts for a case that names the proximity form or
+    leaves it out, not for one that names the surface form."""
+    sys.path.insert(0, ROOT)
+    import automate
+    res = {'parameters': {'speed': 5.0, 'c0': 100.0, 'body_guard': None},
+           'scheme': {'body_guard': 'proximity', 'c0': 100.0}}
+    assert automate.same_options(res, dict(speed=5, c0=100))
+    assert automate.same_options(res, dict(speed=5, body_guard='proximity'))
+    assert not automate.same_options(res, dict(speed=5, body_guard='surface'))
+    assert not automate.same_options({'parameters': {'speed': 5.0}},
+                                     dict(speed=5, body_guard='proximity'))
+
+
 def test_results_of_code_before_a_model_change_are_not_used(tmp_path,
                                                            monkeypatch):
     """A run made by a commit that lacks ``since`` (the model changed after
@@ -264,19 +279,24 @@ def test_safeguard_comparison_reads_the_study_run_and_its_own(tmp_path,
     assert rows()[1][1].startswith('outdated run')
 
 
-def synthetic_study_run(path, lacey, guard=None):
-    """A made-up completed run of the study's ``paddle_rho_1050_v3`` to 11
-    s: Lacey index ``lacey`` +- 0.1 alternately over the last quarter, mean
-    height 1 m, layering 0.2, none at rest, 0.9 off the floor."""
+def synthetic_study_run(path, lacey, speed=3, density=1050, guard=None,
+                        scheme_guard=None):
+    """A made-up completed run of a paddle case of the study to 11 s: Lacey
+    index ``lacey`` +- 0.1 alternately over the last quarter, mean height 1
+    m, layering 0.2, none at rest, 0.9 off the floor; ``guard`` the
+    ``--body-guard`` given, ``scheme_guard`` the form the scheme ran."""
     import os
     import subprocess
     head = subprocess.run(['git', 'rev-parse', 'HEAD'], cwd=ROOT,
                           capture_output=True, text=True).stdout.strip()
     t = [0.5 * k for k in range(23)]
+    fast = dict(c0=100.0, alpha=0.0416) if speed == 5 else {}
     res = {'status': 'completed', 'code_version': head, 'run_time_s': 4000,
            't_final': 11.0,
-           'parameters': dict(stirrer='paddle', speed=3.0, density=1050.0,
-                              lid=True, body_guard=guard),
+           'parameters': dict(stirrer='paddle', speed=float(speed),
+                              density=float(density), lid=True,
+                              body_guard=guard, **fast),
+           'scheme': {'body_guard': scheme_guard or guard or 'proximity'},
            'errors': {'mean_lacey_last_quarter': lacey,
                       'final_suspended_fraction': 0.9,
                       'mean_power_W': 13000.0, 'largest_overlap_over_R': 0.0,
@@ -291,39 +311,54 @@ def synthetic_study_run(path, lacey, guard=None):
         json.dump(res, f)
 
 
-def test_safeguard_whole_run_sets_the_study_case_beside_its_surface_run(
+def test_safeguard_whole_run_sets_study_cases_beside_the_other_form(
         tmp_path, monkeypatch):
     """``StirredTankSafeguard``'s whole-run table: the study's run of
-    ``paddle_rho_1050_v3`` (proximity) and this problem's surface run of
-    it, each with its last-quarter Lacey index and spread; a surface run
-    without ``--body-guard surface`` is left out."""
+    ``paddle_rho_1050_v3`` (proximity) beside this problem's surface run of
+    it, and the study's ``paddle_rho_2500_v5`` (surface) beside a proximity
+    run, each with its last-quarter Lacey index and spread; a run of the
+    study's form in this problem's place is left out."""
     sys.path.insert(0, ROOT)
     import automate
     monkeypatch.setattr(automate, 'RECORD_DIR', str(tmp_path / 'records'))
     problem = automate.StirredTankSafeguard(str(tmp_path / 'outputs'),
                                             str(tmp_path / 'figures'))
     problem.setup()
-    assert problem.whole_runs == ('paddle_rho_1050_v3',)
-    surface = problem.cases[-1]
-    assert '--body-guard=surface' in surface.command
-    synthetic_study_run(str(tmp_path / 'outputs' / 'stirred_tank_study' /
-                            'paddle_rho_1050_v3'), 1.1)
-    synthetic_study_run(surface.input_path(), 0.9)
+    assert [w[2] for w in problem.whole] == ['paddle_rho_1050_v3_surface',
+                                             'paddle_rho_2500_v5_proximity']
+    slow, fast = problem.cases[-2:]
+    assert '--body-guard=surface' in slow.command
+    assert '--body-guard=proximity' in fast.command
+    study = tmp_path / 'outputs' / 'stirred_tank_study'
+    synthetic_study_run(str(study / 'paddle_rho_1050_v3'), 1.1)
+    synthetic_study_run(slow.input_path(), 0.9)
     table = tmp_path / 'figures' / 'stirred_tank_safeguard' / 'whole_run.md'
 
     def rows():
         problem.run()
         return [r.split(' | ') for r in table.read_text().splitlines()[2:]]
-    first, second = rows()
-    assert first[0] == '| paddle_rho_1050_v3, proximity'
-    assert second[1].startswith('outdated run')
-    synthetic_study_run(surface.input_path(), 0.9, guard='surface')
-    first, second = rows()
-    assert first[3:7] == ['1.10 ± 0.10', '–', '0.20 ± 0.00', '1.00 ± 0.00']
-    assert second[0] == '| paddle_rho_1050_v3, surface'
-    assert second[3] == '0.90 ± 0.10' and second[9] == '13000'
+    got = rows()
+    assert got[0][0] == "| paddle_rho_1050_v3, proximity (the study's)"
+    assert got[1][1].startswith('outdated run')
+    assert [r[1] for r in got[2:]] == ['not run'] * 2
+    synthetic_study_run(slow.input_path(), 0.9, guard='surface')
+    synthetic_study_run(str(study / 'paddle_rho_2500_v5'), 0.8, speed=5,
+                        density=2500, guard='surface')
+    # The proximity run of the 5 m/s case: without --body-guard.
+    synthetic_study_run(fast.input_path(), 0.7, speed=5, density=2500)
+    got = rows()
+    assert got[0][3:7] == ['1.10 ± 0.10', '–', '0.20 ± 0.00', '1.00 ± 0.00']
+    assert got[1][0] == '| paddle_rho_1050_v3, surface'
+    assert got[1][3] == '0.90 ± 0.10' and got[1][9] == '13000'
+    assert [r[0] for r in got[2:]] == [
+        '| paddle_rho_2500_v5, proximity',
+        "| paddle_rho_2500_v5, surface (the study's)"]
+    assert [r[3] for r in got[2:]] == ['0.70 ± 0.10', '0.80 ± 0.10']
     assert (tmp_path / 'figures' / 'stirred_tank_safeguard' /
             'whole_run.png').exists()
+    synthetic_study_run(fast.input_path(), 0.7, speed=5, density=2500,
+                        guard='surface')
+    assert rows()[2][1].startswith('outdated run')
 
 
 def test_study_population_sizes_are_the_examples(tmp_path):
