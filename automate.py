@@ -1205,12 +1205,20 @@ class StirredTankSafeguard(StirredTankResolution):
 
     def whole_run(self):
         """``whole_run.md`` and ``whole_run.png``: each of ``whole_runs``
-        with the study's proximity form and with the surface form."""
+        with the proximity and the surface form. The last-quarter means of
+        the Lacey and layering indices, the mean height and the fraction at
+        rest are given with their spread over the last quarter and the
+        standard error of the mean (:func:`sph_dem.analysis.
+        time_mean_error`, from the thinned series where a record is read),
+        and a pair's difference in those standard errors, combined."""
+        from sph_dem.analysis import time_mean_error
         study = self.study.get_name()
+        compared = ('lacey', 'layering', 'mean_up', 'resting')
         rows, series = [], []
         cases = self.cases[len(self.resolutions):]
         for (name, opts, own_name, own_opts), own in zip(self.whole, cases):
             theirs = Simulation(os.path.join(self.sim_dir, study, name), '')
+            means = []
             for problem, run_name, case, case_opts in sorted([
                     (study, name, theirs, opts),
                     (self.get_name(), own_name, own, own_opts)],
@@ -1228,31 +1236,46 @@ class StirredTankSafeguard(StirredTankResolution):
                                 [''] * 10)
                     continue
                 m, e = res['curves']['mixing'], res['errors']
-                last = np.asarray(m['t']) >= 0.75 * m['t'][-1]
-
-                def quarter(key):
-                    # The mean from the full series where the results have
-                    # it (a record's series are thinned), the spread from
-                    # the series.
+                t = np.asarray(m['t'])
+                last = t >= 0.75 * t[-1]
+                # Each: mean (from the full series where the results have
+                # it: a record's series are thinned), s.d., standard error.
+                quarter = {}
+                for key in compared:
                     values = np.asarray(m[key])[last]
-                    return '%.2f ± %.2f' % (e.get(
-                        'mean_%s_last_quarter' % key, values.mean()),
-                        values.std())
+                    quarter[key] = (e.get('mean_%s_last_quarter' % key,
+                                          values.mean()), values.std(),
+                                    time_mean_error(t[last], values))
+                means.append(quarter)
                 chance = e.get('mean_lacey_relabelled_sd_last_quarter')
+                shown = {k: '%.2f ± %.2f (%.2f)' % v
+                         for k, v in quarter.items()}
                 rows.append([
                     label, '%s (%s)' % (source,
                                         short_version(res['code_version'])),
-                    '%.0f' % res['run_time_s'], quarter('lacey'),
+                    '%.0f' % res['run_time_s'], shown['lacey'],
                     '–' if chance is None else '%.3f' % chance,
-                    quarter('layering'), quarter('mean_up'),
+                    shown['layering'], shown['mean_up'],
                     '%.2f' % e['final_suspended_fraction'],
-                    quarter('resting'), '%.0f' % e['mean_power_W'],
+                    shown['resting'], '%.0f' % e['mean_power_W'],
                     '%.2g' % e['largest_overlap_over_R'],
                     '%.2g' % e['fluid_volume_change_rel']])
                 series.append((label, m))
+            if len(means) == 2:
+                first, second = means
+
+                def difference(key):
+                    d = second[key][0] - first[key][0]
+                    se = np.hypot(first[key][2], second[key][2])
+                    return '%+.2f (%+.1f s.e.)' % (d, d / se) if se > 0 \
+                        else '%+.2f' % d
+                rows.append(['%s, surface − proximity' % name, '', '',
+                             difference('lacey'), '', difference('layering'),
+                             difference('mean_up'), '',
+                             difference('resting'), '', '', ''])
         write_table(self.output_path('whole_run.md'),
                     ['case, safeguard', 'from (code)', 'run time [s]',
-                     'Lacey, last quarter (mean ± s.d.)',
+                     'Lacey, last quarter (mean ± s.d. (s.e. of the mean))',
                      'Lacey s.d. of random relabellings, last quarter',
                      'layering, last quarter', 'mean height, last quarter [m]',
                      'off the floor at the end', 'at rest, last quarter',
@@ -1272,7 +1295,6 @@ class StirredTankSafeguard(StirredTankResolution):
         fig.tight_layout()
         fig.savefig(self.output_path('whole_run.png'), dpi=200)
         plt.close(fig)
-
 
 PROBLEMS = [PoiseuilleProfile, PoiseuilleErrorVsRunTime, HydrostaticPressure,
             HydrostaticErrorVsRunTime, ChungOoiImpact, KharazObliqueImpact,

@@ -1,8 +1,10 @@
-"""The observed order of convergence from three resolutions."""
+"""The observed order of convergence from three resolutions; the standard
+error of a time mean."""
 
 import numpy as np
+import pytest
 
-from sph_dem.analysis import observed_order
+from sph_dem.analysis import observed_order, time_mean_error
 
 SPACINGS = (1 / 4, 1 / 5, 1 / 6)   # dx / D at D/dx = 4, 5, 6
 
@@ -30,3 +32,42 @@ def test_oscillating_or_diverging_solutions_have_no_order():
     for values in ([1.0, 1.2, 1.1], [1.0, 1.1, 1.3]):
         p, limit = observed_order(SPACINGS, values)
         assert np.isnan(p) and np.isnan(limit)
+
+
+def autoregressive(phi, n, rng):
+    """x_k = phi x_(k-1) + e_k, unit normal e_k, started stationary: its
+    mean's standard error is sqrt((1 + phi) / (1 - phi) / (1 - phi^2) / n)
+    for large n."""
+    from scipy.signal import lfilter
+    e = rng.standard_normal(n)
+    e[0] /= np.sqrt(1 - phi ** 2)
+    return lfilter([1.0], [1.0, -phi], e)
+
+
+def test_time_mean_error_of_correlated_and_uncorrelated_series():
+    """The standard error of a time mean: the exact value for a long
+    first-order autoregressive series (phi = 0.8, tau = 4.5 samples), the
+    spread of the means of 400 short ones (1,000 samples), s / sqrt(N) for
+    white noise, and 16 % low at T = 22 tau (100 samples)."""
+    rng = np.random.default_rng(1)
+    phi = 0.8
+
+    def exact(n):
+        return np.sqrt((1 + phi) / (1 - phi) / (1 - phi ** 2) / n)
+    n = 200_000
+    t = 0.01 * np.arange(n)
+    assert time_mean_error(t, autoregressive(phi, n, rng)) == \
+        pytest.approx(exact(n), rel=0.03)
+    runs = [autoregressive(phi, 1000, rng) for _ in range(400)]
+    estimated = np.mean([time_mean_error(t[:1000], x) for x in runs])
+    spread = np.std([x.mean() for x in runs])
+    assert estimated == pytest.approx(spread, rel=0.08)
+    assert estimated == pytest.approx(exact(1000), rel=0.04)
+    short = np.mean([time_mean_error(t[:100], autoregressive(phi, 100, rng))
+                     for _ in range(400)])
+    assert 0.78 < short / exact(100) < 0.9
+    white = rng.standard_normal(n)
+    assert time_mean_error(t, white) == pytest.approx(
+        np.std(white) / np.sqrt(n), rel=0.03)
+    assert time_mean_error(t[:5], np.ones(5)) == 0.0
+    assert np.isnan(time_mean_error(t[:2], [1.0, 2.0]))

@@ -347,18 +347,27 @@ def test_safeguard_whole_run_sets_study_cases_beside_the_other_form(
     # The proximity run of the 5 m/s case: without --body-guard.
     synthetic_study_run(fast.input_path(), 0.7, speed=5, density=2500)
     got = rows()
-    assert got[0][3:7] == ['1.10 ± 0.10', '–', '0.20 ± 0.00', '1.00 ± 0.00']
+    # Six samples in the last quarter, alternating: the standard error of
+    # their mean is their s.d. / sqrt(6); the pair's difference, -0.2, is
+    # sqrt(3) 0.2 / 0.1 = 3.5 of them.
+    assert got[0][3:7] == ['1.10 ± 0.10 (0.04)', '–', '0.20 ± 0.00 (0.00)',
+                           '1.00 ± 0.00 (0.00)']
     assert got[1][0] == '| paddle_rho_1050_v3, surface'
-    assert got[1][3] == '0.90 ± 0.10' and got[1][9] == '13000'
-    assert [r[0] for r in got[2:]] == [
+    assert got[1][3] == '0.90 ± 0.10 (0.04)' and got[1][9] == '13000'
+    assert got[2][0] == '| paddle_rho_1050_v3, surface − proximity'
+    assert got[2][3:5] == ['-0.20 (-3.5 s.e.)', '']
+    assert got[2][5].startswith('+0.00') and got[2][6].startswith('+0.00')
+    assert [r[0] for r in got[3:5]] == [
         '| paddle_rho_2500_v5, proximity',
         "| paddle_rho_2500_v5, surface (the study's)"]
-    assert [r[3] for r in got[2:]] == ['0.70 ± 0.10', '0.80 ± 0.10']
+    assert [r[3] for r in got[3:6]] == ['0.70 ± 0.10 (0.04)',
+                                        '0.80 ± 0.10 (0.04)',
+                                        '+0.10 (+1.7 s.e.)']
     assert (tmp_path / 'figures' / 'stirred_tank_safeguard' /
             'whole_run.png').exists()
     synthetic_study_run(fast.input_path(), 0.7, speed=5, density=2500,
                         guard='surface')
-    assert rows()[2][1].startswith('outdated run')
+    assert rows()[3][1].startswith('outdated run')
 
 
 def test_study_population_sizes_are_the_examples(tmp_path):
