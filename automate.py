@@ -178,8 +178,8 @@ class CaseTask(PySPHTask):
                     same_options(res, self.options) and (
                         made == git_version() or self.since is not None and
                         made_since(made, self.since)):
-                print('automate: %s stopped on a check with this code (%s); '
-                      'not run again until the code changes.'
+                print('automate: %s stopped on a check with this code and '
+                      'options (%s); not run again until they change.'
                       % (self.output_dir, res.get('message', '')))
                 return True
             info = self._get_info_filename()
