@@ -46,11 +46,17 @@ def same_options(res, opts):
     SCHEME_SETTINGS``): a run without ``--body-guard`` ran the example's
     proximity form, and counts for a case that names it."""
     given = dict(res.get('parameters', {}))
-    for k, v in res.get('scheme', {}).items():
+    for k, v in dict(UNNAMED_SETTINGS, **res.get('scheme', {})).items():
         if given.get(k) is None:
             given[k] = v
     return all(given.get(k) == (True if v is None else v)
                for k, v in opts.items())
+
+
+# What the stirred tanks' results that name no such setting ran with: the
+# bodies' proximity safeguard, the only form before --body-guard (ba3626d)
+# and the tanks' default since, before results named the scheme's settings.
+UNNAMED_SETTINGS = {'body_guard': 'proximity'}
 
 
 def made_since(code_version, commit):
@@ -801,7 +807,8 @@ class StirredTankStudy(ResumableProblem):
     """Paper sections 6.6-6.7: the stirred-tank mixing study. Particle
     density (1050, 1500, 2500 and a mixed 1050/2500 population), size
     (radius ratio 1.2 between the blocks) and stirrer speed (1, 3, 5 m/s),
-    with the paddle and the impeller, to 11 s. Summary figure: the Lacey,
+    with the paddle and the impeller, to 11 s, every case with the surface
+    form of the bodies' safeguard. Summary figure: the Lacey,
     segregation and layering indices and the fraction at rest (means over
     the last quarter of the run, bars their standard deviation over it, from
     the thinned series where a record is read) against stirrer speed for
@@ -854,17 +861,18 @@ class StirredTankStudy(ResumableProblem):
                     # alpha h c0 / 8, stays that of the 1 and 3 m/s cases
                     # (alpha = 0.1, c0 = 41.6 m/s), so that every speed
                     # stirs the same model fluid (docs/stirred_tank.md).
-                    # With the proximity form of the no-penetration
-                    # safeguard a fluid particle got into the paddle at 5
-                    # m/s (paddle_rho_1050_v5 at 6.0 s, as the paddle
-                    # braked before the end wall): the 5 m/s cases run the
-                    # surface form. StirredTankSafeguard runs cases with
-                    # the other form, to show what the choice changes.
+                    # Every case runs the surface form of the bodies'
+                    # no-penetration safeguard: with the proximity form a
+                    # fluid particle got into the paddle at 5 m/s
+                    # (paddle_rho_1050_v5 at 6.0 s), and at 3 m/s the form
+                    # moved the last-quarter Lacey index by 4.6 standard
+                    # errors (StirredTankSafeguard, which keeps the cases
+                    # run with the proximity form; docs/stirred_tank.md).
                     lid = dict(lid=None) if stirrer == 'paddle' else {}
-                    fast = dict(c0=100, alpha=0.0416, body_guard='surface') \
-                        if v >= 5 else {}
+                    fast = dict(c0=100, alpha=0.0416) if v >= 5 else {}
                     yield '%s_%s_v%d' % (stirrer, pop, v), dict(
-                        stirrer=stirrer, speed=v, **opts, **lid, **fast)
+                        stirrer=stirrer, speed=v, **opts, **lid, **fast,
+                        body_guard='surface')
 
     def setup(self):
         self.cases = [Simulation(self.input_path(name),
@@ -1140,15 +1148,15 @@ class StirredTankSafeguard(StirredTankResolution):
       this problem's surface runs of it, to 2 s (the columns' entry and the
       paddle's first stroke); the resolution study's table and figure, one
       row for each form and resolution (``table.md``, ``safeguard.png``);
-    - the whole run: study cases (``whole_runs``) run to their end with the
-      form the study does not use for them (the study runs the proximity
-      form at 1 and 3 m/s, the surface form at 5 m/s), each beside the
-      study's own run; the study's last-quarter measures with their spread
-      over the last quarter and over random relabellings
-      (``whole_run.md``), and the mixing series of both
-      (``whole_run.png``)."""
+    - the whole run: the study's cases (which run the surface form) run
+      to their end with the proximity form, each beside the study's run:
+      every case at 1 and 3 m/s, run with it before the study changed form,
+      and ``fast_whole_runs`` at 5 m/s; the study's last-quarter measures
+      with their spread over the last quarter and over random relabellings
+      (``whole_run.md``), and the mixing series of the pairs that both
+      completed (``whole_run.png``)."""
     resolutions = (5, 6)
-    whole_runs = ('paddle_rho_1050_v3', 'paddle_rho_2500_v5')
+    fast_whole_runs = ('paddle_rho_2500_v5',)
 
     def get_name(self):
         return 'stirred_tank_safeguard'
@@ -1162,16 +1170,12 @@ class StirredTankSafeguard(StirredTankResolution):
                                  **resume_if_stopped(path))
                       for n, path in zip(self.resolutions, paths)]
         self.study = StirredTankStudy(self.sim_dir, self.out_dir)
-        runs = dict(self.study._runs())
-        # Each whole run: its name, the study's options, this problem's
-        # run name and options (the other form).
-        self.whole = []
-        for name in self.whole_runs:
-            opts = runs[name]
-            other = 'surface' if opts.get('body_guard', 'proximity') == \
-                'proximity' else 'proximity'
-            self.whole.append((name, opts, '%s_%s' % (name, other),
-                               dict(opts, body_guard=other)))
+        # Each whole run: the case's name and the study's options, and this
+        # problem's run of it with the proximity form.
+        self.whole = [(name, opts, name + '_proximity',
+                       dict(opts, body_guard='proximity'))
+                      for name, opts in self.study._runs()
+                      if opts['speed'] < 5 or name in self.fast_whole_runs]
         for _, _, run_name, opts in self.whole:
             path = self.input_path(run_name)
             self.cases.append(Simulation(path, PY + 'stirred_tank_mixing.py',
@@ -1204,7 +1208,7 @@ class StirredTankSafeguard(StirredTankResolution):
                     rows)
 
     def whole_run(self):
-        """``whole_run.md`` and ``whole_run.png``: each of ``whole_runs``
+        """``whole_run.md`` and ``whole_run.png``: each whole run
         with the proximity and the surface form. The last-quarter means of
         the Lacey and layering indices, the mean height and the fraction at
         rest are given with their spread over the last quarter and the
@@ -1219,16 +1223,14 @@ class StirredTankSafeguard(StirredTankResolution):
         for (name, opts, own_name, own_opts), own in zip(self.whole, cases):
             theirs = Simulation(os.path.join(self.sim_dir, study, name), '')
             means = []
-            for problem, run_name, case, case_opts in sorted([
-                    (study, name, theirs, opts),
-                    (self.get_name(), own_name, own, own_opts)],
-                    key=lambda r: r[3].get('body_guard', 'proximity')):
-                label = '%s, %s%s' % (
-                    name, case_opts.get('body_guard', 'proximity'),
-                    " (the study's)" if problem == study else '')
+            for problem, run_name, case, case_opts, label in [
+                    (self.get_name(), own_name, own, own_opts,
+                     '%s, proximity' % name),
+                    (study, name, theirs, opts,
+                     "%s, surface (the study's)" % name)]:
                 res, source = record_or_results(
                     problem, run_name, case, opts=case_opts,
-                    since=StirredTankStudy.since)
+                    since=self.study.since_for(opts))
                 if res is None or res['status'] != 'completed' or \
                         source.startswith('outdated'):
                     rows.append([label, '%s, %s' % (source, res['status'])
@@ -1246,7 +1248,7 @@ class StirredTankSafeguard(StirredTankResolution):
                     quarter[key] = (e.get('mean_%s_last_quarter' % key,
                                           values.mean()), values.std(),
                                     time_mean_error(t[last], values))
-                means.append(quarter)
+                means.append((label, m, quarter))
                 chance = e.get('mean_lacey_relabelled_sd_last_quarter')
                 shown = {k: '%.2f ± %.2f (%.2f)' % v
                          for k, v in quarter.items()}
@@ -1260,9 +1262,10 @@ class StirredTankSafeguard(StirredTankResolution):
                     shown['resting'], '%.0f' % e['mean_power_W'],
                     '%.2g' % e['largest_overlap_over_R'],
                     '%.2g' % e['fluid_volume_change_rel']])
-                series.append((label, m))
             if len(means) == 2:
-                first, second = means
+                # The figure: the pairs that both completed.
+                series += [(label, m) for label, m, _ in means]
+                first, second = [quarter for _, _, quarter in means]
 
                 def difference(key):
                     d = second[key][0] - first[key][0]

@@ -145,9 +145,9 @@ class StirredTankMixing(StirredTankApplication):
                               gravity=(0.0, -G, 0.0))
 
     def create_scheme(self):
-        # The safeguard by proximity at the bodies too, the form of the
-        # study's 1 and 3 m/s cases; --body-guard surface runs the surface
-        # form, that of its 5 m/s cases (automate.StirredTankStudy; the two
+        # The safeguard by proximity at the bodies too, with which the
+        # tests' numbers were measured; the study runs every case with
+        # --body-guard surface (automate.StirredTankStudy; the two forms
         # compared in docs/stirred_tank.md).
         return SPHDEMScheme(dim=2, fluids=['fluid'], walls=['wall'],
                             rigid_bodies=['disks', 'stirrer'], rho0=RHO0,

@@ -73,8 +73,9 @@ def test_results_with_other_options_are_neither_kept_nor_used(tmp_path,
 
 def test_an_option_left_out_counts_as_what_the_scheme_ran_with():
     """A run without ``--body-guard`` ran the proximity form (its results'
-    ``scheme``): it counts for a case that names the proximity form or
-    leaves it out, not for one that names the surface form."""
+    ``scheme``, or, where they name none, ``UNNAMED_SETTINGS``): it counts
+    for a case that names the proximity form or leaves it out, not for one
+    that names the surface form."""
     sys.path.insert(0, ROOT)
     import automate
     res = {'parameters': {'speed': 5.0, 'c0': 100.0, 'body_guard': None},
@@ -82,8 +83,11 @@ def test_an_option_left_out_counts_as_what_the_scheme_ran_with():
     assert automate.same_options(res, dict(speed=5, c0=100))
     assert automate.same_options(res, dict(speed=5, body_guard='proximity'))
     assert not automate.same_options(res, dict(speed=5, body_guard='surface'))
-    assert not automate.same_options({'parameters': {'speed': 5.0}},
-                                     dict(speed=5, body_guard='proximity'))
+    # Results that name no form at all (made before --body-guard, or
+    # before results named the scheme's settings) ran the proximity form.
+    old = {'parameters': {'speed': 5.0}}
+    assert automate.same_options(old, dict(speed=5, body_guard='proximity'))
+    assert not automate.same_options(old, dict(speed=5, body_guard='surface'))
 
 
 def test_results_of_code_before_a_model_change_are_not_used(tmp_path,
@@ -311,63 +315,64 @@ def synthetic_study_run(path, lacey, speed=3, density=1050, guard=None,
         json.dump(res, f)
 
 
-def test_safeguard_whole_run_sets_study_cases_beside_the_other_form(
+def test_safeguard_whole_run_sets_study_cases_beside_the_proximity_form(
         tmp_path, monkeypatch):
-    """``StirredTankSafeguard``'s whole-run table: the study's run of
-    ``paddle_rho_1050_v3`` (proximity) beside this problem's surface run of
-    it, and the study's ``paddle_rho_2500_v5`` (surface) beside a proximity
-    run, each with its last-quarter Lacey index and spread; a run of the
-    study's form in this problem's place is left out."""
+    """``StirredTankSafeguard``'s whole-run table: each study case at 1 and
+    3 m/s and ``paddle_rho_2500_v5``, run with the proximity form (this
+    problem's runs), beside the study's run (the surface form), each with
+    its last-quarter Lacey index, spread and standard error, and the pair's
+    difference; a run of the wrong form in either place is left out."""
     sys.path.insert(0, ROOT)
     import automate
     monkeypatch.setattr(automate, 'RECORD_DIR', str(tmp_path / 'records'))
     problem = automate.StirredTankSafeguard(str(tmp_path / 'outputs'),
                                             str(tmp_path / 'figures'))
     problem.setup()
-    assert [w[2] for w in problem.whole] == ['paddle_rho_1050_v3_surface',
-                                             'paddle_rho_2500_v5_proximity']
-    slow, fast = problem.cases[-2:]
-    assert '--body-guard=surface' in slow.command
-    assert '--body-guard=proximity' in fast.command
+    names = [w[0] for w in problem.whole]
+    assert len(names) == 13 and names[:2] == ['paddle_rho_1050_v1',
+                                              'paddle_rho_1050_v3']
+    assert 'paddle_rho_2500_v5' in names and 'paddle_rho_1050_v5' not in names
+    own = dict(zip(names, problem.cases[len(problem.resolutions):]))
+    assert all('--body-guard=proximity' in c.command for c in own.values())
+    assert all(o['body_guard'] == 'surface' for _, o, _, _ in problem.whole)
     study = tmp_path / 'outputs' / 'stirred_tank_study'
-    synthetic_study_run(str(study / 'paddle_rho_1050_v3'), 1.1)
-    synthetic_study_run(slow.input_path(), 0.9)
+    # The proximity run of the 3 m/s case, made without --body-guard.
+    synthetic_study_run(own['paddle_rho_1050_v3'].input_path(), 1.1)
+    synthetic_study_run(str(study / 'paddle_rho_1050_v3'), 0.9)
     table = tmp_path / 'figures' / 'stirred_tank_safeguard' / 'whole_run.md'
 
-    def rows():
+    def rows(name):
         problem.run()
-        return [r.split(' | ') for r in table.read_text().splitlines()[2:]]
-    got = rows()
-    assert got[0][0] == "| paddle_rho_1050_v3, proximity (the study's)"
-    assert got[1][1].startswith('outdated run')
-    assert [r[1] for r in got[2:]] == ['not run'] * 2
-    synthetic_study_run(slow.input_path(), 0.9, guard='surface')
+        return [r.split(' | ') for r in table.read_text().splitlines()[2:]
+                if r.startswith('| %s,' % name)]
+    got = rows('paddle_rho_1050_v3')
+    assert got[0][0] == '| paddle_rho_1050_v3, proximity'
+    assert got[1][1].startswith('outdated run') and len(got) == 2
+    synthetic_study_run(str(study / 'paddle_rho_1050_v3'), 0.9,
+                        guard='surface')
     synthetic_study_run(str(study / 'paddle_rho_2500_v5'), 0.8, speed=5,
                         density=2500, guard='surface')
-    # The proximity run of the 5 m/s case: without --body-guard.
-    synthetic_study_run(fast.input_path(), 0.7, speed=5, density=2500)
-    got = rows()
+    synthetic_study_run(own['paddle_rho_2500_v5'].input_path(), 0.7,
+                        speed=5, density=2500, guard='proximity')
+    got = rows('paddle_rho_1050_v3')
     # Six samples in the last quarter, alternating: the standard error of
     # their mean is their s.d. / sqrt(6); the pair's difference, -0.2, is
     # sqrt(3) 0.2 / 0.1 = 3.5 of them.
     assert got[0][3:7] == ['1.10 ± 0.10 (0.04)', '–', '0.20 ± 0.00 (0.00)',
                            '1.00 ± 0.00 (0.00)']
-    assert got[1][0] == '| paddle_rho_1050_v3, surface'
+    assert got[1][0] == "| paddle_rho_1050_v3, surface (the study's)"
     assert got[1][3] == '0.90 ± 0.10 (0.04)' and got[1][9] == '13000'
     assert got[2][0] == '| paddle_rho_1050_v3, surface − proximity'
     assert got[2][3:5] == ['-0.20 (-3.5 s.e.)', '']
     assert got[2][5].startswith('+0.00') and got[2][6].startswith('+0.00')
-    assert [r[0] for r in got[3:5]] == [
-        '| paddle_rho_2500_v5, proximity',
-        "| paddle_rho_2500_v5, surface (the study's)"]
-    assert [r[3] for r in got[3:6]] == ['0.70 ± 0.10 (0.04)',
-                                        '0.80 ± 0.10 (0.04)',
-                                        '+0.10 (+1.7 s.e.)']
+    assert [r[3] for r in rows('paddle_rho_2500_v5')] == [
+        '0.70 ± 0.10 (0.04)', '0.80 ± 0.10 (0.04)', '+0.10 (+1.7 s.e.)']
+    assert [r[1] for r in rows('paddle_rho_1500_v1')] == ['not run'] * 2
     assert (tmp_path / 'figures' / 'stirred_tank_safeguard' /
             'whole_run.png').exists()
-    synthetic_study_run(fast.input_path(), 0.7, speed=5, density=2500,
-                        guard='surface')
-    assert rows()[3][1].startswith('outdated run')
+    synthetic_study_run(own['paddle_rho_2500_v5'].input_path(), 0.7,
+                        speed=5, density=2500, guard='surface')
+    assert rows('paddle_rho_2500_v5')[0][1].startswith('outdated run')
 
 
 def test_study_population_sizes_are_the_examples(tmp_path):
