@@ -803,6 +803,51 @@ class StirredTank3D(ExampleRuns):
     figures = ('mixing.png', 'mixing.gif', 'snapshot_3.00s.png')
 
 
+def add_final_point(final, name, speed, res):
+    """Adds a completed study case's last-quarter means and their s.d. over
+    the last quarter of the Lacey, segregation and layering indices and the
+    fraction at rest to ``final[population]`` at ``speed``."""
+    e, m = res['errors'], res['curves']['mixing']
+    last = np.asarray(m['t']) >= 0.75 * m['t'][-1]
+    final.setdefault(name.rsplit('_v', 1)[0], []).append((speed, *(
+        (e['mean_%s_last_quarter' % k], np.std(np.asarray(m[k])[last]))
+        for k in ('lacey', 'segregation', 'layering', 'resting'))))
+
+
+def plot_final_points(final, population_sizes, path):
+    """The study's summary figure: the points of :func:`add_final_point`
+    against stirrer speed, each population a line, bars of +-1 s.d., with
+    what chance alone gives (:func:`sph_dem.mixing.relabelling_spread`):
+    the Lacey index's mean and the layering index's standard deviation over
+    random relabellings, both exact, for ``population_sizes``."""
+    fig, axes = plt.subplots(4, 1, figsize=(5, 10), sharex=True)
+    labels = ('Lacey index', 'segregation index', 'layering index',
+              'fraction at rest')
+    for k, (key, points) in enumerate(final.items()):
+        v, *indices = zip(*sorted(points))
+        # Each population a little aside, so that the bars stay apart.
+        v = np.asarray(v) + 0.03 * (k - 0.5 * (len(final) - 1))
+        for a, values in zip(axes, indices):
+            mean, sd = zip(*values)
+            a.errorbar(v, mean, yerr=sd, fmt='o-', capsize=3, label=key)
+    n_a, n_b = population_sizes
+    n = n_a + n_b
+    axes[0].axhline(n / (n - 1), color='0.5', ls='--', lw=0.8,
+                    label='random relabelling (mean)')
+    sd = np.sqrt(n / (n - 1) * (1 / n_a + 1 / n_b))
+    band = axes[2].axhspan(-sd, sd, color='0.85')
+    axes[2].legend([band], ['random relabelling (±1 s.d.)'], fontsize=7)
+    for a, label in zip(axes, labels):
+        a.set_ylabel(label)
+    axes[-1].set_xlabel('stirrer speed [m/s]')
+    axes[0].set_title('means over the last quarter of each run, bars ±1 '
+                      's.d. over it', fontsize=9)
+    axes[0].legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=200)
+    plt.close(fig)
+
+
 class StirredTankStudy(ResumableProblem):
     """Paper sections 6.6-6.7: the stirred-tank mixing study. Particle
     density (1050, 1500, 2500 and a mixed 1050/2500 population), size
@@ -864,10 +909,11 @@ class StirredTankStudy(ResumableProblem):
                     # Every case runs the surface form of the bodies'
                     # no-penetration safeguard: with the proximity form a
                     # fluid particle got into the paddle at 5 m/s
-                    # (paddle_rho_1050_v5 at 6.0 s), and at 3 m/s the form
-                    # moved the last-quarter Lacey index by 4.6 standard
-                    # errors (StirredTankSafeguard, which keeps the cases
-                    # run with the proximity form; docs/stirred_tank.md).
+                    # (paddle_rho_1050_v5 at 6.0 s), and at 3 m/s the two
+                    # forms' runs differ in the last-quarter Lacey index
+                    # as much as the speeds do (StirredTankSafeguard, which
+                    # keeps the cases run with the proximity form;
+                    # docs/stirred_tank.md).
                     lid = dict(lid=None) if stirrer == 'paddle' else {}
                     fast = dict(c0=100, alpha=0.0416) if v >= 5 else {}
                     yield '%s_%s_v%d' % (stirrer, pop, v), dict(
@@ -904,11 +950,7 @@ class StirredTankStudy(ResumableProblem):
                 continue
             e = res['errors']
             m = series[name] = res['curves']['mixing']
-            key = name.rsplit('_v', 1)[0]
-            last = np.asarray(m['t']) >= 0.75 * m['t'][-1]
-            final.setdefault(key, []).append((opts['speed'], *(
-                (e['mean_%s_last_quarter' % k], np.std(np.asarray(m[k])[last]))
-                for k in ('lacey', 'segregation', 'layering', 'resting'))))
+            add_final_point(final, name, opts['speed'], res)
             chance = e.get('mean_lacey_relabelled_sd_last_quarter')
             rows.append([name, res['status'], '%s (%s)' % (
                              source, short_version(res.get('code_version'))),
@@ -930,36 +972,8 @@ class StirredTankStudy(ResumableProblem):
                 if os.path.exists(case.input_path(fig)):
                     shutil.copy(case.input_path(fig),
                                 self.output_path('%s_%s' % (name, fig)))
-        fig, axes = plt.subplots(4, 1, figsize=(5, 10), sharex=True)
-        labels = ('Lacey index', 'segregation index', 'layering index',
-                  'fraction at rest')
-        for k, (key, points) in enumerate(final.items()):
-            v, *indices = zip(*sorted(points))
-            # Each population a little aside, so that the bars stay apart.
-            v = np.asarray(v) + 0.03 * (k - 0.5 * (len(final) - 1))
-            for a, values in zip(axes, indices):
-                mean, sd = zip(*values)
-                a.errorbar(v, mean, yerr=sd, fmt='o-', capsize=3, label=key)
-        # What the indices read when chance alone assigns the populations
-        # (sph_dem.mixing.relabelling_spread): the Lacey index's mean and the
-        # layering index's standard deviation, both exact.
-        n_a, n_b = self.population_sizes
-        n = n_a + n_b
-        axes[0].axhline(n / (n - 1), color='0.5', ls='--', lw=0.8,
-                        label='random relabelling (mean)')
-        sd = np.sqrt(n / (n - 1) * (1 / n_a + 1 / n_b))
-        band = axes[2].axhspan(-sd, sd, color='0.85')
-        axes[2].legend([band], ['random relabelling (±1 s.d.)'], fontsize=7)
-        for a, label in zip(axes, labels):
-            a.set_ylabel(label)
-        ax = axes[0]
-        axes[-1].set_xlabel('stirrer speed [m/s]')
-        ax.set_title('means over the last quarter of each run, bars ±1 s.d. '
-                     'over it', fontsize=9)
-        ax.legend(fontsize=7)
-        fig.tight_layout()
-        fig.savefig(self.output_path('lacey_vs_speed.png'), dpi=200)
-        plt.close(fig)
+        plot_final_points(final, self.population_sizes,
+                          self.output_path('lacey_vs_speed.png'))
         self._plot_series(series)
         write_table(self.output_path('table.md'),
                     ['case', 'status', 'from (code)', 'run time [s]',
@@ -1153,8 +1167,9 @@ class StirredTankSafeguard(StirredTankResolution):
       every case at 1 and 3 m/s, run with it before the study changed form,
       and ``fast_whole_runs`` at 5 m/s; the study's last-quarter measures
       with their spread over the last quarter and over random relabellings
-      (``whole_run.md``), and the mixing series of the pairs that both
-      completed (``whole_run.png``)."""
+      (``whole_run.md``), the mixing series of the pairs that both
+      completed (``whole_run.png``), and the study's summary figure of the
+      proximity runs (``proximity_vs_speed.png``)."""
     resolutions = (5, 6)
     fast_whole_runs = ('paddle_rho_2500_v5',)
 
@@ -1218,7 +1233,7 @@ class StirredTankSafeguard(StirredTankResolution):
         from sph_dem.analysis import time_mean_error
         study = self.study.get_name()
         compared = ('lacey', 'layering', 'mean_up', 'resting')
-        rows, series = [], []
+        rows, series, proximity = [], [], {}
         cases = self.cases[len(self.resolutions):]
         for (name, opts, own_name, own_opts), own in zip(self.whole, cases):
             theirs = Simulation(os.path.join(self.sim_dir, study, name), '')
@@ -1249,6 +1264,8 @@ class StirredTankSafeguard(StirredTankResolution):
                                           values.mean()), values.std(),
                                     time_mean_error(t[last], values))
                 means.append((label, m, quarter))
+                if problem != study:
+                    add_final_point(proximity, name, opts['speed'], res)
                 chance = e.get('mean_lacey_relabelled_sd_last_quarter')
                 shown = {k: '%.2f ± %.2f (%.2f)' % v
                          for k, v in quarter.items()}
@@ -1298,6 +1315,8 @@ class StirredTankSafeguard(StirredTankResolution):
         fig.tight_layout()
         fig.savefig(self.output_path('whole_run.png'), dpi=200)
         plt.close(fig)
+        plot_final_points(proximity, self.study.population_sizes,
+                          self.output_path('proximity_vs_speed.png'))
 
 PROBLEMS = [PoiseuilleProfile, PoiseuilleErrorVsRunTime, HydrostaticPressure,
             HydrostaticErrorVsRunTime, ChungOoiImpact, KharazObliqueImpact,

@@ -302,13 +302,17 @@ def synthetic_study_run(path, lacey, speed=3, density=1050, guard=None,
                               body_guard=guard, **fast),
            'scheme': {'body_guard': scheme_guard or guard or 'proximity'},
            'errors': {'mean_lacey_last_quarter': lacey,
+                      'mean_segregation_last_quarter': 0.1,
+                      'mean_layering_last_quarter': 0.2,
+                      'mean_resting_last_quarter': 0.0,
                       'final_suspended_fraction': 0.9,
                       'mean_power_W': 13000.0, 'largest_overlap_over_R': 0.0,
                       'fluid_volume_change_rel': 0.004},
            'curves': {'mixing': {
                't': t, 'lacey': [lacey + 0.1 * (-1) ** k for k in range(23)],
-               'layering': [0.2] * 23, 'mean_up': [1.0] * 23,
-               'suspended': [0.9] * 23, 'resting': [0.0] * 23},
+               'layering': [0.2] * 23, 'segregation': [0.1] * 23,
+               'mean_up': [1.0] * 23, 'suspended': [0.9] * 23,
+               'resting': [0.0] * 23},
                'stirrer': {'t': t}}}
     os.makedirs(path, exist_ok=True)
     with open(os.path.join(path, 'results.json'), 'w') as f:
@@ -368,8 +372,9 @@ def test_safeguard_whole_run_sets_study_cases_beside_the_proximity_form(
     assert [r[3] for r in rows('paddle_rho_2500_v5')] == [
         '0.70 ± 0.10 (0.04)', '0.80 ± 0.10 (0.04)', '+0.10 (+1.7 s.e.)']
     assert [r[1] for r in rows('paddle_rho_1500_v1')] == ['not run'] * 2
-    assert (tmp_path / 'figures' / 'stirred_tank_safeguard' /
-            'whole_run.png').exists()
+    for fig in ('whole_run.png', 'proximity_vs_speed.png'):
+        assert (tmp_path / 'figures' / 'stirred_tank_safeguard' /
+                fig).exists()
     synthetic_study_run(own['paddle_rho_2500_v5'].input_path(), 0.7,
                         speed=5, density=2500, guard='surface')
     assert rows('paddle_rho_2500_v5')[0][1].startswith('outdated run')
