@@ -301,7 +301,8 @@ def synthetic_study_run(path, lacey, speed=3, density=1050, guard=None,
                               density=float(density), lid=True,
                               body_guard=guard, **fast),
            'scheme': {'body_guard': scheme_guard or guard or 'proximity'},
-           'errors': {'mean_lacey_last_quarter': lacey,
+           'errors': {'final_lacey_index': lacey,
+                      'mean_lacey_last_quarter': lacey,
                       'mean_segregation_last_quarter': 0.1,
                       'mean_layering_last_quarter': 0.2,
                       'mean_resting_last_quarter': 0.0,
@@ -378,6 +379,32 @@ def test_safeguard_whole_run_sets_study_cases_beside_the_proximity_form(
     synthetic_study_run(own['paddle_rho_2500_v5'].input_path(), 0.7,
                         speed=5, density=2500, guard='surface')
     assert rows('paddle_rho_2500_v5')[0][1].startswith('outdated run')
+
+
+def test_study_summary_reads_surface_runs_and_leaves_out_proximity_ones(
+        tmp_path, monkeypatch):
+    """``StirredTankStudy``'s table and summary figure: a completed run
+    with the surface form is a row with its last-quarter Lacey index; one
+    made without ``--body-guard`` (the proximity form) is outdated."""
+    sys.path.insert(0, ROOT)
+    import automate
+    monkeypatch.setattr(automate, 'RECORD_DIR', str(tmp_path / 'records'))
+    study = automate.StirredTankStudy(str(tmp_path / 'outputs'),
+                                      str(tmp_path / 'figures'))
+    study.setup()
+    runs = tmp_path / 'outputs' / 'stirred_tank_study'
+    synthetic_study_run(str(runs / 'paddle_rho_1050_v3'), 0.9,
+                        guard='surface')
+    synthetic_study_run(str(runs / 'paddle_rho_1050_v1'), 1.0)
+    study.run()
+    rows = {r.split(' | ')[0][2:]: r.split(' | ') for r in (
+        tmp_path / 'figures' / 'stirred_tank_study' /
+        'table.md').read_text().splitlines()[2:]}
+    assert rows['paddle_rho_1050_v3'][1] == 'completed'
+    assert rows['paddle_rho_1050_v3'][4:7] == ['364', '0.900', '0.900']
+    assert rows['paddle_rho_1050_v1'][1:3] == ['not run', 'outdated run']
+    assert (tmp_path / 'figures' / 'stirred_tank_study' /
+            'lacey_vs_speed.png').exists()
 
 
 def test_study_population_sizes_are_the_examples(tmp_path):
