@@ -40,22 +40,26 @@ RECORD_DIR = os.path.join('docs', 'records')
 
 def same_options(res, opts):
     """Whether results were made with the case's options ``opts`` (automan
-    keyword arguments: None for a flag, given as True). A scheme option
-    left out of the run's command line counts as the value the scheme ran
-    with, which results name under ``scheme`` (``sph_dem.app.
-    SCHEME_SETTINGS``): a run without ``--body-guard`` ran the example's
-    proximity form, and counts for a case that names it."""
-    given = dict(res.get('parameters', {}))
-    for k, v in dict(UNNAMED_SETTINGS, **res.get('scheme', {})).items():
+    keyword arguments, by their names in ``parameters``, OPTION_NAMES:
+    None for a flag, given as True). A scheme option left out of the run's
+    command line counts as the value the scheme ran with, which results
+    name under ``scheme`` (``SPHDEMApplication.SCHEME_SETTINGS``): a run
+    without ``--body-guard`` ran the example's proximity form, and counts
+    for a case that names it."""
+    given = dict(res.get('parameters') or {})
+    for k, v in dict(UNNAMED_SETTINGS, **(res.get('scheme') or {})).items():
         if given.get(k) is None:
             given[k] = v
-    return all(given.get(k) == (True if v is None else v)
+    return all(given.get(OPTION_NAMES.get(k, k)) == (True if v is None else v)
                for k, v in opts.items())
 
 
-# What the stirred tanks' results that name no such setting ran with: the
-# bodies' proximity safeguard, the only form before --body-guard (ba3626d)
-# and the tanks' default since, before results named the scheme's settings.
+# Options whose name in results' ``parameters`` is PySPH's, not automan's.
+OPTION_NAMES = {'tf': 'final_time'}
+# What results that name no such setting ran with (only the stirred tanks
+# name a safeguard form): the bodies' proximity safeguard, the only form
+# before --body-guard (ba3626d) and the tanks' default since, before
+# results named the scheme's settings.
 UNNAMED_SETTINGS = {'body_guard': 'proximity'}
 
 
@@ -163,11 +167,17 @@ class CaseTask(PySPHTask):
     - a case whose run completed (its ``.info`` says so) and wrote
       ``results.json``, though its post-processing failed after that
       (automan then sees an error): run again, it would start from zero.
-      ``python examples/<script>.py --post-process <dir>`` redoes the rest.
+      ``python examples/<script>.py --post-process <dir>`` redoes the rest;
+    - a case with no results here whose committed ``record`` (set by its
+      problem, :func:`record_or_results`) completed with the case's
+      options and with code that contains ``since``: the record is what
+      its problem's tables and figures use. Removing the record runs the
+      case again.
     """
 
     since = None
     options = {}
+    record = None
 
     def _is_done(self):
         pid = live_run(self.output_dir)
@@ -193,6 +203,19 @@ class CaseTask(PySPHTask):
                 with open(info) as f:
                     if json.load(f).get('completed'):
                         return True
+        elif self.record is not None and os.path.exists(self.record):
+            with open(self.record) as f:
+                res = json.load(f)
+            if res.get('status') == 'completed' and \
+                    same_options(res, self.options) and (
+                        self.since is None or all(
+                            made_since(v, self.since) for v in
+                            res.get('code_versions') or
+                            [res.get('code_version')])):
+                print('automate: %s has a record (%s); not run again '
+                      'unless the record is removed.'
+                      % (self.output_dir, self.record))
+                return True
         return super()._is_done()
 
 
@@ -215,6 +238,8 @@ class ResumableProblem(PySPHProblem):
             task.since = self.case_since(name)
             task.options = {k: v for k, v in options[name].items()
                             if k != 'resume'}
+            task.record = os.path.join(RECORD_DIR, self.get_name(),
+                                       name + '.json')
         return requires
 
 
@@ -1025,6 +1050,9 @@ class StirredTankResolution(ResumableProblem):
     def get_name(self):
         return 'stirred_tank_resolution'
 
+    def case_since(self, name):
+        return StirredTankStudy.since
+
     def setup(self):
         self.cases = [Simulation(self.input_path('d_dx_%d' % n),
                                  PY + 'stirred_tank_mixing.py', job_info=JOB,
@@ -1176,6 +1204,11 @@ class StirredTankSafeguard(StirredTankResolution):
     def get_name(self):
         return 'stirred_tank_safeguard'
 
+    def case_since(self, name):
+        whole = {own: opts for _, opts, own, _ in self.whole}
+        return self.study.since_for(whole[name]) if name in whole else \
+            StirredTankStudy.since
+
     def setup(self):
         paths = [self.input_path('d_dx_%d_surface' % n)
                  for n in self.resolutions]
@@ -1211,7 +1244,7 @@ class StirredTankSafeguard(StirredTankResolution):
             proximity = Simulation(os.path.join(self.sim_dir, study, name),
                                    '')
             for label, problem, run_name, case, case_opts in [
-                    ("proximity (the study's), D/dx = %d" % n, study, name,
+                    ('proximity, D/dx = %d' % n, study, name,
                      proximity, opts),
                     ('surface, D/dx = %d' % n, self.get_name(),
                      name + '_surface', surface,
@@ -1253,6 +1286,10 @@ class StirredTankSafeguard(StirredTankResolution):
                                 [''] * 10)
                     continue
                 m, e = res['curves']['mixing'], res['errors']
+                if source == 'run':
+                    # As its record will be: the spreads and standard
+                    # errors do not change when the outputs are gone.
+                    m = {k: v[::10] for k, v in m.items()}
                 t = np.asarray(m['t'])
                 last = t >= 0.75 * t[-1]
                 # Each: mean (from the full series where the results have
@@ -1262,7 +1299,7 @@ class StirredTankSafeguard(StirredTankResolution):
                     values = np.asarray(m[key])[last]
                     quarter[key] = (e.get('mean_%s_last_quarter' % key,
                                           values.mean()), values.std(),
-                                    time_mean_error(t[last], values))
+                                    time_mean_error(values))
                 means.append((label, m, quarter))
                 if problem != study:
                     add_final_point(proximity, name, opts['speed'], res)

@@ -94,16 +94,17 @@ def observed_order(spacings, values):
     return float(p), float(f3 - (f2 - f3) * h3**p / (h2**p - h3**p))
 
 
-def time_mean_error(t, values):
+def time_mean_error(values):
     """Standard error of the time mean of a correlated series ``values``
-    sampled at nearly even times ``t``: var(mean) = s^2 2 tau / T, with s^2
-    the series' variance, T its duration and tau = dt (1/2 + sum_k rho_k)
-    its integrated autocorrelation time, the sum over the lags k before the
-    sample autocorrelation rho_k first falls to zero or below (white noise:
-    tau = dt / 2 and s / sqrt(N)). The estimate is low when T spans few
-    times tau: for a first-order autoregressive series, by 16 % at
-    T = 22 tau (tested). NaN for fewer than three samples."""
-    t, y = np.asarray(t, float), np.asarray(values, float)
+    sampled at even intervals: s sqrt((1 + 2 sum_k rho_k) / n), with s^2
+    the series' variance, n its samples and the sum over the lags k before
+    the sample autocorrelation rho_k first falls to zero or below; in time,
+    s sqrt(2 tau / T) with tau = dt (1/2 + sum_k rho_k) the integrated
+    autocorrelation time and T = n dt (white noise: s / sqrt(n)). The
+    estimate is low when T spans few times tau: for a first-order
+    autoregressive series, by 16 % at T = 22 tau (tested). NaN for fewer
+    than three samples."""
+    y = np.asarray(values, float)
     n = len(y)
     if n < 3:
         return np.nan
@@ -111,12 +112,10 @@ def time_mean_error(t, values):
     variance = np.mean(y * y)
     if variance == 0.0:
         return 0.0
-    dt = (t[-1] - t[0]) / (n - 1)
     spectrum = np.fft.rfft(y, 2 * n)
     rho = np.fft.irfft(spectrum * np.conj(spectrum))[1:n] / (n * variance)
     lags = np.argmax(rho <= 0.0) if np.any(rho <= 0.0) else len(rho)
-    tau = dt * (0.5 + rho[:lags].sum())
-    return float(np.sqrt(variance * 2.0 * tau / (n * dt)))
+    return float(np.sqrt(variance * (1.0 + 2.0 * rho[:lags].sum()) / n))
 
 
 def _jsonable(value):

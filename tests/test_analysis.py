@@ -55,19 +55,18 @@ def test_time_mean_error_of_correlated_and_uncorrelated_series():
     def exact(n):
         return np.sqrt((1 + phi) / (1 - phi) / (1 - phi ** 2) / n)
     n = 200_000
-    t = 0.01 * np.arange(n)
-    assert time_mean_error(t, autoregressive(phi, n, rng)) == \
+    assert time_mean_error(autoregressive(phi, n, rng)) == \
         pytest.approx(exact(n), rel=0.03)
     runs = [autoregressive(phi, 1000, rng) for _ in range(400)]
-    estimated = np.mean([time_mean_error(t[:1000], x) for x in runs])
+    estimated = np.mean([time_mean_error(x) for x in runs])
     spread = np.std([x.mean() for x in runs])
     assert estimated == pytest.approx(spread, rel=0.08)
     assert estimated == pytest.approx(exact(1000), rel=0.04)
-    short = np.mean([time_mean_error(t[:100], autoregressive(phi, 100, rng))
+    short = np.mean([time_mean_error(autoregressive(phi, 100, rng))
                      for _ in range(400)])
     assert 0.78 < short / exact(100) < 0.9
     white = rng.standard_normal(n)
-    assert time_mean_error(t, white) == pytest.approx(
+    assert time_mean_error(white) == pytest.approx(
         np.std(white) / np.sqrt(n), rel=0.03)
-    assert time_mean_error(t[:5], np.ones(5)) == 0.0
-    assert np.isnan(time_mean_error(t[:2], [1.0, 2.0]))
+    assert time_mean_error(np.ones(5)) == 0.0
+    assert np.isnan(time_mean_error([1.0, 2.0]))

@@ -271,8 +271,9 @@ def test_automate_leaves_running_cases_and_repeated_stops_alone(tmp_path):
     """automan's task of a case counts as done while the case runs in
     another process, when it stopped on a check with the case's options and
     the code of now or code since the case's last model change (stopped
-    with other code or options, it is run again), and when its run
-    completed though its post-processing failed."""
+    with other code or options, it is run again), when its run completed
+    though its post-processing failed, and when it has no results here but
+    a committed record made with its options and model."""
     import json
     import sys
 
@@ -319,6 +320,21 @@ def test_automate_leaves_running_cases_and_repeated_stops_alone(tmp_path):
                           ({'speed': 5, 'body_guard': 'surface'}, False)):
         task.options = options
         assert task._is_done() == done
+    # A case with no results here and a committed record made with its
+    # options and with code since its model's change counts as done.
+    (out / 'results.json').unlink()
+    record = tmp_path / 'record.json'
+    task.record = str(record)
+    task.options = {'speed': 5, 'tf': 2.0}
+    for parameters, version, done in (
+            ({'speed': 5.0, 'final_time': 2.0}, task.since, True),
+            ({'speed': 3.0, 'final_time': 2.0}, task.since, False),
+            ({'speed': 5.0, 'final_time': 2.0},
+             '4566e1a3e0da34f78d27ec1458435ded6ee4d430', False)):
+        record.write_text(json.dumps({'status': 'completed', 'parameters':
+                                      parameters, 'code_version': version}))
+        assert task._is_done() == done
+    record.unlink()
     # The study gives each case its problem's since and its options.
     study = automate.StirredTankStudy(str(tmp_path / 'study'),
                                       str(tmp_path / 'fig'))
@@ -329,6 +345,8 @@ def test_automate_leaves_running_cases_and_repeated_stops_alone(tmp_path):
     assert tasks['paddle_rho_1050_v5'].options == dict(
         stirrer='paddle', speed=5, density=1050, lid=None, c0=100,
         alpha=0.0416, body_guard='surface')
+    assert tasks['paddle_rho_1050_v5'].record == os.path.join(
+        automate.RECORD_DIR, 'stirred_tank_study', 'paddle_rho_1050_v5.json')
     # A completed run whose post-processing failed after its results
     # (automan's job status: error) is not run again from zero.
     (out / 'results.json').write_text(json.dumps({'status': 'completed'}))

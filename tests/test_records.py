@@ -85,6 +85,9 @@ def test_an_option_left_out_counts_as_what_the_scheme_ran_with():
     assert not automate.same_options(res, dict(speed=5, body_guard='surface'))
     # Results that name no form at all (made before --body-guard, or
     # before results named the scheme's settings) ran the proximity form.
+    # automan's tf is PySPH's final_time.
+    assert automate.same_options({'parameters': {'final_time': 2.0}},
+                                 dict(tf=2.0))
     old = {'parameters': {'speed': 5.0}}
     assert automate.same_options(old, dict(speed=5, body_guard='proximity'))
     assert not automate.same_options(old, dict(speed=5, body_guard='surface'))
@@ -267,7 +270,7 @@ def test_safeguard_comparison_reads_the_study_run_and_its_own(tmp_path,
 
     def rows():
         return [r.split(' | ') for r in table.read_text().splitlines()[2:]]
-    assert rows()[0][0] == "| proximity (the study's), D/dx = 5"
+    assert rows()[0][0] == '| proximity, D/dx = 5'
     assert rows()[0][5] == '1.0200' and rows()[0][12:14] == ['0.50', '0.75']
     assert rows()[1][1].startswith('outdated run')
     assert [r[1] for r in rows()[2:]] == ['not run'] * 2
@@ -286,14 +289,15 @@ def test_safeguard_comparison_reads_the_study_run_and_its_own(tmp_path,
 def synthetic_study_run(path, lacey, speed=3, density=1050, guard=None,
                         scheme_guard=None):
     """A made-up completed run of a paddle case of the study to 11 s: Lacey
-    index ``lacey`` +- 0.1 alternately over the last quarter, mean height 1
+    index ``lacey`` +- 0.1, alternately every 0.5 s, mean height 1
     m, layering 0.2, none at rest, 0.9 off the floor; ``guard`` the
     ``--body-guard`` given, ``scheme_guard`` the form the scheme ran."""
     import os
     import subprocess
     head = subprocess.run(['git', 'rev-parse', 'HEAD'], cwd=ROOT,
                           capture_output=True, text=True).stdout.strip()
-    t = [0.5 * k for k in range(23)]
+    # Samples every 0.05 s, as every tenth (a record's) every 0.5 s.
+    t = [0.05 * k for k in range(221)]
     fast = dict(c0=100.0, alpha=0.0416) if speed == 5 else {}
     res = {'status': 'completed', 'code_version': head, 'run_time_s': 4000,
            't_final': 11.0,
@@ -310,10 +314,11 @@ def synthetic_study_run(path, lacey, speed=3, density=1050, guard=None,
                       'mean_power_W': 13000.0, 'largest_overlap_over_R': 0.0,
                       'fluid_volume_change_rel': 0.004},
            'curves': {'mixing': {
-               't': t, 'lacey': [lacey + 0.1 * (-1) ** k for k in range(23)],
-               'layering': [0.2] * 23, 'segregation': [0.1] * 23,
-               'mean_up': [1.0] * 23, 'suspended': [0.9] * 23,
-               'resting': [0.0] * 23},
+               't': t, 'lacey': [lacey + 0.1 * (-1) ** (k // 10)
+                                 for k in range(221)],
+               'layering': [0.2] * 221, 'segregation': [0.1] * 221,
+               'mean_up': [1.0] * 221, 'suspended': [0.9] * 221,
+               'resting': [0.0] * 221},
                'stirrer': {'t': t}}}
     os.makedirs(path, exist_ok=True)
     with open(os.path.join(path, 'results.json'), 'w') as f:
@@ -360,8 +365,9 @@ def test_safeguard_whole_run_sets_study_cases_beside_the_proximity_form(
     synthetic_study_run(own['paddle_rho_2500_v5'].input_path(), 0.7,
                         speed=5, density=2500, guard='proximity')
     got = rows('paddle_rho_1050_v3')
-    # Six samples in the last quarter, alternating: the standard error of
-    # their mean is their s.d. / sqrt(6); the pair's difference, -0.2, is
+    # Six samples of the thinned series in the last quarter, alternating
+    # (the run's are thinned as its record's): the standard error of their
+    # mean is their s.d. / sqrt(6); the pair's difference, -0.2, is
     # sqrt(3) 0.2 / 0.1 = 3.5 of them.
     assert got[0][3:7] == ['1.10 ± 0.10 (0.04)', '–', '0.20 ± 0.00 (0.00)',
                            '1.00 ± 0.00 (0.00)']
