@@ -1182,8 +1182,9 @@ class StirredTankResolution(ResumableProblem):
 
 
 class StirredTankSafeguard(StirredTankResolution):
-    """The no-penetration safeguard at the disks and the paddle, the study's
-    proximity form against the surface form (``--body-guard surface``):
+    """The no-penetration safeguard at the disks and the paddle, the
+    proximity form (the tanks' default) against the surface form
+    (``--body-guard surface``, the study's):
 
     - the first stroke: the resolution study's case at D/dx = 5 (the
       study's resolution) and 6, from :class:`StirredTankResolution`, and
