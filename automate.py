@@ -1353,6 +1353,7 @@ class StirredTankSafeguard(StirredTankResolution):
         fig.tight_layout()
         fig.savefig(self.output_path('whole_run.png'), dpi=200)
         plt.close(fig)
+        self.proximity_points = proximity
         plot_final_points(proximity, self.study.population_sizes,
                           self.output_path('proximity_vs_speed.png'))
 

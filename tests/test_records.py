@@ -5,6 +5,8 @@ outputs are gone (another session, another machine)."""
 import json
 import sys
 
+import pytest
+
 from conftest import ROOT
 
 
@@ -85,6 +87,11 @@ def test_an_option_left_out_counts_as_what_the_scheme_ran_with():
     assert not automate.same_options(res, dict(speed=5, body_guard='surface'))
     # Results that name no form at all (made before --body-guard, or
     # before results named the scheme's settings) ran the proximity form.
+    # A value given on the command line is the run's, whatever the scheme
+    # says.
+    given = {'parameters': {'c0': 50.0}, 'scheme': {'c0': 100.0}}
+    assert automate.same_options(given, dict(c0=50))
+    assert not automate.same_options(given, dict(c0=100))
     # automan's tf is PySPH's final_time.
     assert automate.same_options({'parameters': {'final_time': 2.0}},
                                  dict(tf=2.0))
@@ -379,6 +386,13 @@ def test_safeguard_whole_run_sets_study_cases_beside_the_proximity_form(
     assert [r[3] for r in rows('paddle_rho_2500_v5')] == [
         '0.70 ± 0.10 (0.04)', '0.80 ± 0.10 (0.04)', '+0.10 (+1.7 s.e.)']
     assert [r[1] for r in rows('paddle_rho_1500_v1')] == ['not run'] * 2
+    # The proximity runs' summary: theirs only, by population and speed.
+    points = problem.proximity_points
+    assert sorted(points) == ['paddle_rho_1050', 'paddle_rho_2500']
+    for name, speed, lacey in (('paddle_rho_1050', 3, 1.1),
+                               ('paddle_rho_2500', 5, 0.7)):
+        assert points[name][0][0] == speed
+        assert points[name][0][1] == pytest.approx((lacey, 0.1), abs=1e-3)
     for fig in ('whole_run.png', 'proximity_vs_speed.png'):
         assert (tmp_path / 'figures' / 'stirred_tank_safeguard' /
                 fig).exists()
