@@ -1042,7 +1042,10 @@ class StirredTankResolution(ResumableProblem):
     record (``docs/records/stirred_tank_resolution/``): 2 s of series are
     small."""
     resolutions = (4, 5, 6, 7, 8)
-    case = dict(stirrer='paddle', speed=3, density=1050, lid=None)
+    # The study's form of the safeguard when these ran; the example's
+    # default is now the surface form (StirredTankSafeguard runs it).
+    case = dict(stirrer='paddle', speed=3, density=1050, lid=None,
+                body_guard='proximity')
     final_time = 2.0
     heights_at = (0.55, 0.825, 1.1, 1.65, 2.0)
     stroke = (1.0, 2.0)
@@ -1215,7 +1218,7 @@ class StirredTankSafeguard(StirredTankResolution):
                  for n in self.resolutions]
         self.cases = [Simulation(path, PY + 'stirred_tank_mixing.py',
                                  job_info=JOB, d_dx=n, tf=self.final_time,
-                                 body_guard='surface', **self.case,
+                                 **dict(self.case, body_guard='surface'),
                                  **resume_if_stopped(path))
                       for n, path in zip(self.resolutions, paths)]
         self.study = StirredTankStudy(self.sim_dir, self.out_dir)

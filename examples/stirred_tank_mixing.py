@@ -145,14 +145,12 @@ class StirredTankMixing(StirredTankApplication):
                               gravity=(0.0, -G, 0.0))
 
     def create_scheme(self):
-        # The safeguard by proximity at the bodies too, with which the
-        # tests' numbers were measured; the study runs every case with
-        # --body-guard surface (automate.StirredTankStudy; the two forms
-        # compared in docs/stirred_tank.md).
+        # The scheme's surface safeguard at the bodies, the study's form;
+        # --body-guard proximity runs the form of its first runs (the two
+        # compared in docs/stirred_tank.md, automate.StirredTankSafeguard).
         return SPHDEMScheme(dim=2, fluids=['fluid'], walls=['wall'],
                             rigid_bodies=['disks', 'stirrer'], rho0=RHO0,
-                            c0=1.0, h0=1.0, nu=NU, alpha=0.1,
-                            body_guard='proximity')
+                            c0=1.0, h0=1.0, nu=NU, alpha=0.1)
 
     # ------------------------------------------------------------------
     def radii(self):

@@ -246,7 +246,7 @@ def test_stirred_tank_lid_closes_the_tank_for_fluid_and_disks(tmp_path):
 @pytest.mark.slow
 def test_stirred_tank_surface_guard_gives_disks_and_paddle_their_surface(
         tmp_path):
-    """``--body-guard surface`` (the study runs ``proximity``): the outer
+    """``--body-guard surface`` (the example's default, given): the outer
     members of each disk carry the distance to their own circle, R - |r|,
     and its outward normal; the paddle's carry the distance to its nearest
     face; and the fluid gets the surface safeguard at both bodies."""
