@@ -44,8 +44,8 @@ def same_options(res, opts):
     None for a flag, given as True). A scheme option left out of the run's
     command line counts as the value the scheme ran with, which results
     name under ``scheme`` (``SPHDEMApplication.SCHEME_SETTINGS``): a run
-    without ``--body-guard`` ran the example's proximity form, and counts
-    for a case that names it."""
+    without ``--body-guard`` ran the example's default form then, and
+    counts for a case that names it."""
     given = dict(res.get('parameters') or {})
     for k, v in dict(UNNAMED_SETTINGS, **(res.get('scheme') or {})).items():
         if given.get(k) is None:
@@ -58,8 +58,8 @@ def same_options(res, opts):
 OPTION_NAMES = {'tf': 'final_time'}
 # What results that name no such setting ran with (only the stirred tanks
 # name a safeguard form): the bodies' proximity safeguard, the only form
-# before --body-guard (ba3626d) and the tanks' default since, before
-# results named the scheme's settings.
+# before --body-guard (ba3626d) and the tanks' default from then (the 2D
+# tank's until 5cd97c1), before results named the scheme's settings.
 UNNAMED_SETTINGS = {'body_guard': 'proximity'}
 
 
@@ -1186,7 +1186,7 @@ class StirredTankResolution(ResumableProblem):
 
 class StirredTankSafeguard(StirredTankResolution):
     """The no-penetration safeguard at the disks and the paddle, the
-    proximity form (the tanks' default) against the surface form
+    proximity form (the study's first runs') against the surface form
     (``--body-guard surface``, the study's):
 
     - the first stroke: the resolution study's case at D/dx = 5 (the
