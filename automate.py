@@ -1265,8 +1265,9 @@ class StirredTankSafeguard(StirredTankResolution):
         the Lacey and layering indices, the mean height and the fraction at
         rest are given with their spread over the last quarter and the
         standard error of the mean (:func:`sph_dem.analysis.
-        time_mean_error`, from the thinned series where a record is read),
-        and a pair's difference in those standard errors, combined."""
+        time_mean_error`, both from the series thinned to every tenth
+        sample, a record's or a run's alike), and a pair's difference in
+        those standard errors, combined."""
         from sph_dem.analysis import time_mean_error
         study = self.study.get_name()
         compared = ('lacey', 'layering', 'mean_up', 'resting')
