@@ -75,8 +75,19 @@ def made_since(code_version, commit):
                                __file__)), capture_output=True).returncode == 0
 
 
+def made_with_model(res, since):
+    """Whether every part of results ``res`` (a resumed run's
+    ``code_versions``) was made by code that contains ``since``."""
+    return all(made_since(v, since) for v in res.get('code_versions') or
+               [res.get('code_version')])
+
+
+# Records keep every tenth sample of the thinned series.
+RECORD_EVERY = 10
+
+
 def record_or_results(problem, name, case, thin=('stirrer', 'mixing'),
-                      every=10, opts=None, since=None):
+                      every=RECORD_EVERY, opts=None, since=None):
     """A case's results: from its run here, or else from its record.
 
     A completed run's ``results.json`` is kept, with the curves named in
@@ -103,9 +114,7 @@ def record_or_results(problem, name, case, thin=('stirrer', 'mixing'),
     else:
         return None, None
     if (opts is not None and not same_options(res, opts)) or (
-            since is not None and not all(
-                made_since(v, since) for v in res.get('code_versions') or
-                [res.get('code_version')])):
+            since is not None and not made_with_model(res, since)):
         return res, 'outdated ' + source
     if source == 'run' and res['status'] == 'completed':
         kept = dict(res, curves={
@@ -208,10 +217,8 @@ class CaseTask(PySPHTask):
                 res = json.load(f)
             if res.get('status') == 'completed' and \
                     same_options(res, self.options) and (
-                        self.since is None or all(
-                            made_since(v, self.since) for v in
-                            res.get('code_versions') or
-                            [res.get('code_version')])):
+                        self.since is None or
+                        made_with_model(res, self.since)):
                 print('automate: %s has a record (%s); not run again '
                       'unless the record is removed.'
                       % (self.output_dir, self.record))
@@ -873,6 +880,24 @@ def plot_final_points(final, population_sizes, path):
     plt.close(fig)
 
 
+def plot_mixing_series(series, panels, path, height):
+    """Mixing series against time, one panel per (key, label) of
+    ``panels``, a line per (name, series) of ``series``."""
+    series = list(series)
+    fig, axes = plt.subplots(len(panels), 1, figsize=(6, height),
+                             sharex=True)
+    for ax, (key, label) in zip(axes, panels):
+        for name, m in series:
+            ax.plot(m['t'], m[key], label=name)
+        ax.set_ylabel(label)
+    if series:
+        axes[0].legend(fontsize=7)
+    axes[-1].set_xlabel('t [s]')
+    fig.tight_layout()
+    fig.savefig(path, dpi=200)
+    plt.close(fig)
+
+
 class StirredTankStudy(ResumableProblem):
     """Paper sections 6.6-6.7: the stirred-tank mixing study. Particle
     density (1050, 1500, 2500 and a mixed 1050/2500 population), size
@@ -999,7 +1024,13 @@ class StirredTankStudy(ResumableProblem):
                                 self.output_path('%s_%s' % (name, fig)))
         plot_final_points(final, self.population_sizes,
                           self.output_path('lacey_vs_speed.png'))
-        self._plot_series(series)
+        plot_mixing_series(
+            series.items(), (('lacey', 'Lacey index'),
+                             ('segregation', 'segregation'),
+                             ('layering', 'layering'),
+                             ('suspended', 'off the floor'),
+                             ('resting', 'at rest')),
+            self.output_path('mixing_vs_time.png'), height=10)
         write_table(self.output_path('table.md'),
                     ['case', 'status', 'from (code)', 'run time [s]',
                      'wall time per simulated s', 'final Lacey',
@@ -1011,24 +1042,6 @@ class StirredTankStudy(ResumableProblem):
                      'mean stirrer power from t = 0 [W/m]',
                      'max overlap / R', 'fluid volume change'],
                     rows)
-
-    def _plot_series(self, series):
-        """``mixing_vs_time.png``: Lacey index, segregation, layering and
-        the fractions off the floor and at rest against time for every
-        completed case."""
-        panels = (('lacey', 'Lacey index'), ('segregation', 'segregation'),
-                  ('layering', 'layering'),
-                  ('suspended', 'off the floor'), ('resting', 'at rest'))
-        fig, axes = plt.subplots(len(panels), 1, figsize=(6, 10), sharex=True)
-        for ax, (key, label) in zip(axes, panels):
-            for name, m in series.items():
-                ax.plot(m['t'], m[key], label=name)
-            ax.set_ylabel(label)
-        axes[0].legend(fontsize=7)
-        axes[-1].set_xlabel('t [s]')
-        fig.tight_layout()
-        fig.savefig(self.output_path('mixing_vs_time.png'), dpi=200)
-        plt.close(fig)
 
 
 class StirredTankResolution(ResumableProblem):
@@ -1294,7 +1307,7 @@ class StirredTankSafeguard(StirredTankResolution):
                 if source == 'run':
                     # As its record will be: the spreads and standard
                     # errors do not change when the outputs are gone.
-                    m = {k: v[::10] for k, v in m.items()}
+                    m = {k: v[::RECORD_EVERY] for k, v in m.items()}
                 t = np.asarray(m['t'])
                 last = t >= 0.75 * t[-1]
                 # Each: mean (from the full series where the results have
@@ -1343,20 +1356,11 @@ class StirredTankSafeguard(StirredTankResolution):
                      'off the floor at the end', 'at rest, last quarter',
                      'mean stirrer power from t = 0 [W/m]', 'max overlap / R',
                      'fluid volume change'], rows)
-        panels = (('lacey', 'Lacey index'), ('layering', 'layering'),
-                  ('mean_up', "disks' mean height [m]"),
-                  ('suspended', 'off the floor'))
-        fig, axes = plt.subplots(len(panels), 1, figsize=(6, 9), sharex=True)
-        for ax, (key, ylabel) in zip(axes, panels):
-            for label, m in series:
-                ax.plot(m['t'], m[key], label=label)
-            ax.set_ylabel(ylabel)
-        if series:
-            axes[0].legend(fontsize=7)
-        axes[-1].set_xlabel('t [s]')
-        fig.tight_layout()
-        fig.savefig(self.output_path('whole_run.png'), dpi=200)
-        plt.close(fig)
+        plot_mixing_series(series, (('lacey', 'Lacey index'),
+                                    ('layering', 'layering'),
+                                    ('mean_up', "disks' mean height [m]"),
+                                    ('suspended', 'off the floor')),
+                           self.output_path('whole_run.png'), height=9)
         self.proximity_points = proximity
         plot_final_points(proximity, self.study.population_sizes,
                           self.output_path('proximity_vs_speed.png'))
