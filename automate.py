@@ -25,6 +25,7 @@ from automan.automation import PySPHTask  # noqa: E402
 
 from sph_dem.analysis import convergence_order, git_version  # noqa: E402
 from sph_dem.checkpoint import live_run, read_checkpoint  # noqa: E402
+from sph_dem.mixing import layering_chance_sd  # noqa: E402
 
 JOB = dict(n_core=1, n_thread=1)
 PY = 'python examples/'
@@ -862,11 +863,10 @@ def plot_final_points(final, population_sizes, path):
         for a, values in zip(axes, indices):
             mean, sd = zip(*values)
             a.errorbar(v, mean, yerr=sd, fmt='o-', capsize=3, label=key)
-    n_a, n_b = population_sizes
-    n = n_a + n_b
+    n = sum(population_sizes)
     axes[0].axhline(n / (n - 1), color='0.5', ls='--', lw=0.8,
                     label='random relabelling (mean)')
-    sd = np.sqrt(n / (n - 1) * (1 / n_a + 1 / n_b))
+    sd = layering_chance_sd(*population_sizes)
     band = axes[2].axhspan(-sd, sd, color='0.85')
     axes[2].legend([band], ['random relabelling (±1 s.d.)'], fontsize=7)
     for a, label in zip(axes, labels):
@@ -1280,7 +1280,12 @@ class StirredTankSafeguard(StirredTankResolution):
         standard error of the mean (:func:`sph_dem.analysis.
         time_mean_error`, both from the series thinned to every tenth
         sample, a record's or a run's alike), and a pair's difference in
-        those standard errors, combined."""
+        those standard errors, combined. The Lacey and layering differences
+        are also given in what chance alone spreads them by (the runs'
+        relabelling s.d. of the Lacey index, the layering index's exact
+        one): a settled bed barely moves over the last quarter, so its
+        standard errors count only its shaking, not how another run's bed
+        could lie."""
         from sph_dem.analysis import time_mean_error
         study = self.study.get_name()
         compared = ('lacey', 'layering', 'mean_up', 'resting')
@@ -1318,10 +1323,10 @@ class StirredTankSafeguard(StirredTankResolution):
                     quarter[key] = (e.get('mean_%s_last_quarter' % key,
                                           values.mean()), values.std(),
                                     time_mean_error(values))
-                means.append((label, m, quarter))
+                chance = e.get('mean_lacey_relabelled_sd_last_quarter')
+                means.append((label, m, quarter, chance))
                 if problem != study:
                     add_final_point(proximity, name, opts['speed'], res)
-                chance = e.get('mean_lacey_relabelled_sd_last_quarter')
                 shown = {k: '%.2f ± %.2f (%.2f)' % v
                          for k, v in quarter.items()}
                 rows.append([
@@ -1336,14 +1341,23 @@ class StirredTankSafeguard(StirredTankResolution):
                     '%.2g' % e['fluid_volume_change_rel']])
             if len(means) == 2:
                 # The figure: the pairs that both completed.
-                series += [(label, m) for label, m, _ in means]
-                first, second = [quarter for _, _, quarter in means]
+                series += [(label, m) for label, m, _, _ in means]
+                first, second = [quarter for _, _, quarter, _ in means]
+                lacey_chance = [c for *_, c in means if c is not None]
+                chance_sd = {
+                    'lacey': np.mean(lacey_chance) if lacey_chance else None,
+                    'layering': layering_chance_sd(
+                        *self.study.population_sizes)}
 
                 def difference(key):
                     d = second[key][0] - first[key][0]
                     se = np.hypot(first[key][2], second[key][2])
-                    return '%+.2f (%+.1f s.e.)' % (d, d / se) if se > 0 \
-                        else '%+.2f' % d
+                    spreads = ['%+.1f s.e.' % (d / se)] if se > 0 else []
+                    if chance_sd.get(key):
+                        spreads.append('%+.1f chance s.d.' %
+                                       (d / chance_sd[key]))
+                    return '%+.2f (%s)' % (d, ', '.join(spreads)) \
+                        if spreads else '%+.2f' % d
                 rows.append(['%s, surface − proximity' % name, '', '',
                              difference('lacey'), '', difference('layering'),
                              difference('mean_up'), '',

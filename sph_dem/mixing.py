@@ -150,6 +150,18 @@ def relabelling_spread(metric, is_a, draws=1000, seed=0):
     return float(np.mean(values)), float(np.std(values))
 
 
+def layering_chance_sd(n_a, n_b):
+    r"""The layering index's standard deviation over random relabellings
+    of :math:`n_A + n_B = N` particles, whatever their heights
+    (:func:`relabelling_spread`): :math:`\sqrt{N/(N-1)\,(1/n_A + 1/n_B)}`,
+    0.2747 for 27 and 27. The difference of the two populations' mean
+    heights over a random split has variance
+    :math:`\sigma_y^2 N/(N-1)\,(1/n_A + 1/n_B)` (sampling without
+    replacement), and the index divides it by :math:`\sigma_y`."""
+    n = n_a + n_b
+    return float(np.sqrt(n / (n - 1) * (1 / n_a + 1 / n_b)))
+
+
 def random_relabellings(is_a, draws, seed=0):
     """``draws`` random permutations of the labels ``is_a``, as rows."""
     rng = np.random.default_rng(seed)

@@ -162,15 +162,16 @@ def test_relabelling_gives_layering_sd_by_hand_for_any_heights():
     """sqrt(N / (N - 1) (1 / n_A + 1 / n_B)): 0.2747 for 27 and 27, 0.3134
     for 40 and 14 (N = 54), about a mean of 0, for uniform and for bunched
     heights alike."""
-    from sph_dem.mixing import layering_index, relabelling_spread
+    from sph_dem.mixing import (layering_chance_sd, layering_index,
+                                relabelling_spread)
     rng = np.random.default_rng(3)
     for y in (rng.uniform(0, 1, 54), np.r_[np.zeros(50), np.ones(4)]):
         for n_a, expected in ((27, 0.27472), (40, 0.31345)):
             is_a = np.arange(54) < n_a
             mean, sd = relabelling_spread(
                 lambda a: layering_index(y, a), is_a, draws=20000)
-            assert expected == pytest.approx(
-                np.sqrt(54 / 53 * (1 / n_a + 1 / (54 - n_a))), abs=5e-6)
+            assert layering_chance_sd(n_a, 54 - n_a) == pytest.approx(
+                expected, abs=5e-6)
             # 20000 draws: the sd's relative standard error is 0.5 %.
             assert sd == pytest.approx(expected, rel=0.02)
             assert abs(mean) < 4 * sd / 141

@@ -294,11 +294,13 @@ def test_safeguard_comparison_reads_the_study_run_and_its_own(tmp_path,
 
 
 def synthetic_study_run(path, lacey, speed=3, density=1050, guard=None,
-                        scheme_guard=None):
+                        scheme_guard=None, relabelled_sd=None):
     """A made-up completed run of a paddle case of the study to 11 s: Lacey
     index ``lacey`` +- 0.1, alternately every 0.5 s, mean height 1
     m, layering 0.2, none at rest, 0.9 off the floor; ``guard`` the
-    ``--body-guard`` given, ``scheme_guard`` the form the scheme ran."""
+    ``--body-guard`` given, ``scheme_guard`` the form the scheme ran,
+    ``relabelled_sd`` the Lacey index's relabelling s.d. (none by
+    default, as in the older runs)."""
     import os
     import subprocess
     head = subprocess.run(['git', 'rev-parse', 'HEAD'], cwd=ROOT,
@@ -327,6 +329,9 @@ def synthetic_study_run(path, lacey, speed=3, density=1050, guard=None,
                'mean_up': [1.0] * 221, 'suspended': [0.9] * 221,
                'resting': [0.0] * 221},
                'stirrer': {'t': t}}}
+    if relabelled_sd is not None:
+        res['errors']['mean_lacey_relabelled_sd_last_quarter'] = \
+            relabelled_sd
     os.makedirs(path, exist_ok=True)
     with open(os.path.join(path, 'results.json'), 'w') as f:
         json.dump(res, f)
@@ -366,7 +371,7 @@ def test_safeguard_whole_run_sets_study_cases_beside_the_proximity_form(
     assert got[0][0] == '| paddle_rho_1050_v3, proximity'
     assert got[1][1].startswith('outdated run') and len(got) == 2
     synthetic_study_run(str(study / 'paddle_rho_1050_v3'), 0.9,
-                        guard='surface')
+                        guard='surface', relabelled_sd=0.15)
     synthetic_study_run(str(study / 'paddle_rho_2500_v5'), 0.8, speed=5,
                         density=2500, guard='surface')
     synthetic_study_run(own['paddle_rho_2500_v5'].input_path(), 0.7,
@@ -375,14 +380,20 @@ def test_safeguard_whole_run_sets_study_cases_beside_the_proximity_form(
     # Six samples of the thinned series in the last quarter, alternating
     # (the run's are thinned as its record's): the standard error of their
     # mean is their s.d. / sqrt(6); the pair's difference, -0.2, is
-    # sqrt(3) 0.2 / 0.1 = 3.5 of them.
+    # sqrt(3) 0.2 / 0.1 = 3.5 of them, and 0.2 / 0.15 = 1.33 of the
+    # relabelling s.d. the surface run gives (the proximity run none).
     assert got[0][3:7] == ['1.10 ± 0.10 (0.04)', '–', '0.20 ± 0.00 (0.00)',
                            '1.00 ± 0.00 (0.00)']
     assert got[1][0] == "| paddle_rho_1050_v3, surface (the study's)"
-    assert got[1][3] == '0.90 ± 0.10 (0.04)' and got[1][9] == '13000'
+    assert got[1][3:5] == ['0.90 ± 0.10 (0.04)', '0.150']
+    assert got[1][9] == '13000'
     assert got[2][0] == '| paddle_rho_1050_v3, surface − proximity'
-    assert got[2][3:5] == ['-0.20 (-3.5 s.e.)', '']
-    assert got[2][5].startswith('+0.00') and got[2][6].startswith('+0.00')
+    assert got[2][3:5] == ['-0.20 (-3.5 s.e., -1.3 chance s.d.)', '']
+    # Equal layerings: 0 of the layering's chance s.d.; the mean heights
+    # have no chance s.d.
+    assert got[2][5].startswith('+0.00 (')
+    assert got[2][5].endswith(' +0.0 chance s.d.)')
+    assert got[2][6].startswith('+0.00') and 'chance' not in got[2][6]
     assert [r[3] for r in rows('paddle_rho_2500_v5')] == [
         '0.70 ± 0.10 (0.04)', '0.80 ± 0.10 (0.04)', '+0.10 (+1.7 s.e.)']
     assert [r[1] for r in rows('paddle_rho_1500_v1')] == ['not run'] * 2
