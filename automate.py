@@ -1290,6 +1290,7 @@ class StirredTankSafeguard(StirredTankResolution):
         study = self.study.get_name()
         compared = ('lacey', 'layering', 'mean_up', 'resting')
         rows, series, proximity = [], [], {}
+        layering_sd = layering_chance_sd(*self.study.population_sizes)
         cases = self.cases[len(self.resolutions):]
         for (name, opts, own_name, own_opts), own in zip(self.whole, cases):
             theirs = Simulation(os.path.join(self.sim_dir, study, name), '')
@@ -1346,8 +1347,7 @@ class StirredTankSafeguard(StirredTankResolution):
                 lacey_chance = [c for *_, c in means if c is not None]
                 chance_sd = {
                     'lacey': np.mean(lacey_chance) if lacey_chance else None,
-                    'layering': layering_chance_sd(
-                        *self.study.population_sizes)}
+                    'layering': layering_sd}
 
                 def difference(key):
                     d = second[key][0] - first[key][0]
