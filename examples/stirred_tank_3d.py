@@ -92,9 +92,9 @@ class StirredTank3D(StirredTankApplication):
             self.scheme.configure(repulsion=GUARD_RANGE / o.hdx)
 
     def create_scheme(self):
-        # As in the 2D study, the safeguard acts by proximity at the
-        # bodies; --body-guard surface runs the surface form
-        # (docs/stirred_tank.md).
+        # The safeguard acts by proximity at the bodies, the form this
+        # tank's runs were made with (the 2D study runs the surface form);
+        # --body-guard surface runs the surface form (docs/stirred_tank.md).
         return SPHDEMScheme(dim=3, fluids=['fluid'], walls=['wall'],
                             rigid_bodies=['spheres', 'impeller'], rho0=RHO0,
                             c0=1.0, h0=1.0, nu=NU, alpha=0.1,
