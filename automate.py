@@ -66,14 +66,24 @@ UNNAMED_SETTINGS = {'body_guard': 'proximity'}
 
 def made_since(code_version, commit):
     """Whether the code that made a result (its ``code_version``, a commit
-    with or without ``+changes``) contains ``commit``: False when either
-    is unknown to this checkout's history."""
+    with or without ``+changes``) contains ``commit``: False when the
+    result's code is unknown to this checkout's history. A checkout that
+    lacks ``commit`` itself (a shallow clone, or no git history) cannot
+    tell, and would run every case again for hours: that is an error."""
+    here = os.path.dirname(os.path.abspath(__file__))
+    if subprocess.run(['git', 'cat-file', '-e', commit + '^{commit}'],
+                      cwd=here, capture_output=True).returncode != 0:
+        raise RuntimeError(
+            'automate: commit %s, against which runs and records are '
+            'checked, is not in the history of %s (a shallow clone, or no '
+            '.git): run `git fetch --unshallow` there, or clone without '
+            '--depth.' % (commit, here))
     if not code_version or code_version == 'unknown':
         return False
     made = code_version.split('+')[0]
     return subprocess.run(['git', 'merge-base', '--is-ancestor', commit,
-                           made], cwd=os.path.dirname(os.path.abspath(
-                               __file__)), capture_output=True).returncode == 0
+                           made], cwd=here,
+                          capture_output=True).returncode == 0
 
 
 def made_with_model(res, since):

@@ -130,6 +130,16 @@ def test_results_of_code_before_a_model_change_are_not_used(tmp_path,
     assert source(None) == 'outdated run'
 
 
+def test_a_checkout_without_the_model_change_commit_says_so():
+    """A shallow clone lacks the commits the records are checked against:
+    it stops with the fix rather than treating every record as outdated
+    (which would run every case again)."""
+    sys.path.insert(0, ROOT)
+    import automate
+    with pytest.raises(RuntimeError, match='git fetch --unshallow'):
+        automate.made_since('unknown', 'f' * 40)
+
+
 def test_stopped_case_is_not_recorded(tmp_path, monkeypatch):
     sys.path.insert(0, ROOT)
     import automate
