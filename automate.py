@@ -4,9 +4,10 @@ Simulations go to ``outputs/<problem>/<case>/``, figures and tables to
 ``manuscript/figures/<problem>/``. automan's own options select a subset,
 e.g. ``python automate.py PoiseuilleProfile`` or ``python automate.py -h``.
 
-Every run is single-threaded and scheduled with one core of this 2-core
-machine (``n_core=1``), so at most two run at once, one per core; wall times
-in the error-against-run-time figures are those of such runs.
+Every run but the 3D tank's is single-threaded and scheduled with one core
+of this 2-core machine (``n_core=1``), so at most two run at once, one per
+core; wall times in the error-against-run-time figures are those of such
+runs. The 3D tank runs on two threads and both cores (``StirredTank3D``).
 """
 
 import glob
@@ -1009,7 +1010,7 @@ class StirredTankStudy(ResumableProblem):
                             [res.get('message', '')])
                 continue
             e = res['errors']
-            m = series[name] = res['curves']['mixing']
+            series[name] = res['curves']['mixing']
             add_final_point(final, name, opts['speed'], res)
             chance = e.get('mean_lacey_relabelled_sd_last_quarter')
             rows.append([name, res['status'], '%s (%s)' % (

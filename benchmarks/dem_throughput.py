@@ -64,7 +64,7 @@ class Settling(Application):
         super().__init__(output_dir=tempfile.mkdtemp(prefix='bench_'))
 
     def create_scheme(self):
-        xyz, width = lattice(self.n)
+        _, width = lattice(self.n)
         planes = [PlaneWall((0, 0, 0), (1, 0, 0)),
                   PlaneWall((width, 0, 0), (-1, 0, 0)),
                   PlaneWall((0, 0, 0), (0, 1, 0)),

@@ -10,9 +10,9 @@ split into:
   on the bodies' members;
 - the neighbour search (``nnps.update``);
 - the Python side of the rigid bodies (body-level DEM contact, the
-  implicit dummy-particle acceleration, placing the members, the body
-  kick) and the checks after each step (watchdog, records);
-- output and the rest.
+  implicit dummy-particle acceleration, placing the members) and the
+  watchdog's checks after each step;
+- output and the rest (the body kick and the stirrer's records among it).
 
 Also prints the projected wall time per simulated second, from the step
 size. The particle count and the step do not change during a run, but the
@@ -64,7 +64,8 @@ GROUP_LABELS = (('ContinuityEquation', 'fluid continuity'),
 
 
 def group_labels(equations):
-    """PySPH group name -> label from the first equation class it holds."""
+    """PySPH group name -> the label of the first class of
+    ``GROUP_LABELS`` that the group holds."""
     stages = getattr(equations, 'groups', [equations])
     labels = {}
     for stage in stages:

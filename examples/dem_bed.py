@@ -6,9 +6,10 @@ on a loose, jittered lattice (spacing 2.1 R) above the floor of a closed box
 of plane walls and settle. (In 2D the disks have unit depth, so they are
 heavy for the point-contact Hertz law; softer grains or higher drops give
 overlaps above 1 % of R there, as the Hertz closed form predicts.) Checked
-over the whole run: finite values, no sphere leaves the box, the largest
-sphere-sphere and sphere-wall overlap (at most 1 % of the radius), and that
-the bed comes to rest (largest speed below 1 % of sqrt(g R) at the end).
+every ``--check-every`` steps (200) over the whole run: finite values, no
+sphere leaves the box, the largest sphere-sphere and sphere-wall overlap
+(at most 1 % of the radius), and that the bed comes to rest (largest speed
+below 1 % of sqrt(g R) at the end).
 
     python examples/dem_bed.py [--dim 2] [--n 500] [--tf 0.6]
 """

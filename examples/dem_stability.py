@@ -78,7 +78,7 @@ class StabilityCase(SPHDEMApplication):
         return radii, m, m[0] * m[1] / sum(m), R * radii[1] / sum(radii)
 
     def configure_scheme(self):
-        radii, m, m_star, r_star = self._pair()
+        _, _, m_star, r_star = self._pair()
         E_star = effective_modulus(self.material, self.material)
         self.tc = hertz_contact_time(E_star, r_star, m_star, self.options.speed)
         self.delta_hertz = hertz_max_overlap(E_star, r_star, m_star,
@@ -88,7 +88,7 @@ class StabilityCase(SPHDEMApplication):
 
     def create_particles(self):
         o = self.options
-        radii, m, _, _ = self._pair()
+        radii, _, _, _ = self._pair()
         gap = o.speed * self.t_hit
         if o.target == 'wall':
             x = np.array([-WALL_X + R + gap, WALL_X - R - gap])

@@ -181,7 +181,8 @@ class StirredTankMixing(StirredTankApplication):
         return np.array(centres), np.array(population)
 
     def stirrer_shape(self):
-        """inside(x, y) of the stirrer, its centre and its motion."""
+        """inside(x, y) of the stirrer, its centre, its motion and the
+        lattice boxes it is made of."""
         o = self.options
         if o.stirrer == 'paddle':
             boxes = [lattice_box(self.dx, (3 * D, DEPTH), PADDLE)]

@@ -20,8 +20,10 @@ raw force and for its 2 ms running mean.
 - ``--mode forced``: the wedge keeps 5.05 m/s (prescribed motion). The
   slamming force is compared with Wagner's flat-plate theory, F = rho pi
   (pi / (2 tan beta))^2 V^3 t, which over-predicts it, and von Karman's,
-  F = rho pi V^3 t / tan^2 beta (no pile-up), which under-predicts it; the
-  pressure along the wedge face is recorded at the output times.
+  F = rho pi V^3 t / tan^2 beta (no pile-up), which under-predicts it.
+
+In both modes the pressure along the wedge face is recorded at the output
+times.
 
     python examples/wedge_entry.py                     # dx = 10 mm
     python examples/wedge_entry.py --mode forced --dx 0.005

@@ -26,7 +26,7 @@ Two kinds of shape:
   each a small sphere of radius ``point_radius`` (half the spacing), with
   the body's mass as :math:`m^*`; the torque follows from where they touch.
 
-A ``gap`` (one fluid spacing) is added to every contact distance: the
+A ``gap`` (one or two fluid spacings in the examples) is added to every contact distance: the
 contact engages while a layer of fluid particles still fits between the
 surfaces, so that no fluid particle is squeezed into a wall or a body
 (without it a body of ten times the water density landing on the bottom

@@ -33,8 +33,8 @@ def _cell_index(positions, lo, hi, cells):
 def lacey_index(positions, is_a, lo, hi, cells):
     """Lacey mixing index of population A (``is_a`` True) against the rest,
     on ``cells`` cells per axis of the box [lo, hi]. Particles outside the
-    box count in the nearest cell. ``is_a`` of shape (k, n) gives the
-    indices of k labellings of the same particles at once (an array)."""
+    box count in the nearest cell. ``is_a`` of shape (k, n) gives k
+    labellings of the same particles at once (an array of k indices)."""
     is_a = np.asarray(is_a, bool)
     p = is_a.mean(axis=-1)
     if np.any((p == 0.0) | (p == 1.0)):

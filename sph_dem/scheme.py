@@ -273,8 +273,8 @@ class SPHDEMScheme(Scheme):
                              % (self.gravity,))
         names = self.fluids + self.walls + self.spheres + self.rigid_bodies
         if len(set(names)) != len(names):
-            raise ValueError('an array is listed twice among fluids, walls '
-                             'and spheres: %s' % names)
+            raise ValueError('an array is listed twice among fluids, walls, '
+                             'spheres and rigid_bodies: %s' % names)
         if self.spheres and not isinstance(self.contact, ContactModel):
             raise ValueError('contact: a scene with spheres needs a '
                              'ContactModel, got %r' % (self.contact,))
@@ -543,7 +543,8 @@ class SPHDEMScheme(Scheme):
         """Give each array the properties its equations use. For spheres
         this also sets ``I_inv`` and ``h`` from ``rad`` and ``m`` (disk in
         2D, sphere in 3D), adds the tangential-history arrays only with
-        friction, and lowers the solver's time step to the DEM limit."""
+        friction, and sets the solver's time step to the DEM limit where
+        that is shorter, or where the scene has no fluid."""
         for pa in particles:
             if pa.name in self.fluids:
                 self._ensure_properties(pa, FLUID_PROPS + (
@@ -585,8 +586,10 @@ class SPHDEMScheme(Scheme):
                           contact=None, gravity=None, contact_substeps=True):
         """The :class:`RigidBodies` of a member array (after
         :meth:`setup_properties`), stepped by the integrator; add its
-        ``array`` to the particles for output. Lowers the time step so that
-        no body turns by more than ``max_angle`` radians a step.
+        ``array`` to the particles for output. Sets the time step so that no
+        body turns by more than ``max_angle`` radians a step, where that is
+        shorter than the solver's or the scene has neither fluid nor
+        spheres.
 
         Immersed bodies (a scheme with fluid) need ``mass_properties``
         (:func:`sph_dem.geometry.solid_body`): their members are dummy
