@@ -327,7 +327,7 @@ class RigidBodies:
         else:
             self.F = self.F_members + F_other
             self.T = self.T_members + T_other
-        for b, (_, _, a, alpha) in prescribed.items():
+        for b, (_, w, a, alpha) in prescribed.items():
             # The force and torque that produce the prescribed motion.
             I_world = self.R[b] @ self.I_body[b] @ self.R[b].T
             self.F[b] = self.M[b] * a
