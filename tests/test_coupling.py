@@ -335,6 +335,22 @@ def test_prescribed_motion_is_followed_and_its_force_recorded():
     np.testing.assert_allclose(bodies.F[0], [4.0, 0.0, 0.0], atol=1e-6)
 
 
+def test_prescribed_spin_up_torque_has_its_gyroscopic_part():
+    """T = I alpha + omega x L for a prescribed spin-up about z of a body
+    whose inertia couples z to x and y: omega = (0, 0, 3), alpha = (0, 0, 2),
+    I = [[1, 0, 0.1], [0, 1, 0.2], [0.1, 0.2, 2]] kg m^2 give L = (0.3, 0.6,
+    6), I alpha = (0.2, 0.4, 4) and omega x L = (-1.8, 0.9, 0) at t = 0."""
+    members = _members('b', x=[-0.1, 0.1], y=np.zeros(2), m=np.ones(2))
+    inertia = np.array([[1.0, 0.0, 0.1], [0.0, 1.0, 0.2], [0.1, 0.2, 2.0]])
+    bodies = RigidBodies(members, gravity=(0.0, 0.0, 0.0), inertia=[inertia])
+    bodies.prescribe(0, lambda t: ((0.0, 0.0, 0.0), (0.0, 0.0, 3.0 + 2 * t)))
+    bodies.kick(0.0, 0.0)
+    bodies.sum_forces(0.0)
+    np.testing.assert_allclose(bodies.L[0], [0.3, 0.6, 6.0], rtol=1e-12)
+    np.testing.assert_allclose(bodies.T[0], [-1.6, 1.3, 4.0], rtol=1e-6)
+    np.testing.assert_allclose(bodies.F[0], 0.0, atol=1e-9)
+
+
 @pytest.mark.slow
 def test_neutral_body_in_still_water(run_example):
     """Buoyancy within 0.1 %, drift after release at most 0.01 D in 1 s, and
