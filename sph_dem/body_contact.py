@@ -26,11 +26,12 @@ Two kinds of shape:
   each a small sphere of radius ``point_radius`` (half the spacing), with
   the body's mass as :math:`m^*`; the torque follows from where they touch.
 
-A ``gap`` (one or two fluid spacings in the examples) is added to every contact distance: the
-contact engages while a layer of fluid particles still fits between the
-surfaces, so that no fluid particle is squeezed into a wall or a body
-(without it a body of ten times the water density landing on the bottom
-pushed fluid particles through the wall). Bodies then rest a gap apart.
+A ``gap`` (one or two fluid spacings in the examples) is added to every
+contact distance: the contact engages while a layer of fluid particles
+still fits between the surfaces, so that no fluid particle is squeezed
+into a wall or a body (without it a body of ten times the water density
+landing on the bottom pushed fluid particles through the wall). Bodies
+then rest a gap apart.
 
 With ``friction`` > 0, disk and sphere bodies also carry the tangential
 law of :mod:`sph_dem.contact` (Mindlin spring :math:`k_t = 8G^*\sqrt{R^*
