@@ -10,6 +10,7 @@ core; wall times in the error-against-run-time figures are those of such
 runs. The 3D tank runs on two threads and both cores (``StirredTank3D``).
 """
 
+import functools
 import glob
 import json
 import os
@@ -65,25 +66,34 @@ OPTION_NAMES = {'tf': 'final_time'}
 UNNAMED_SETTINGS = {'body_guard': 'proximity'}
 
 
-def made_since(code_version, commit):
-    """Whether the code that made a result (its ``code_version``, a commit
-    with or without ``+changes``) contains ``commit``: False when the
-    result's code is unknown to this checkout's history. A checkout that
-    lacks ``commit`` itself (a shallow clone, or no git history) cannot
-    tell, and would run every case again for hours: that is an error."""
-    here = os.path.dirname(os.path.abspath(__file__))
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+@functools.lru_cache(maxsize=None)
+def require_commit(commit):
+    """Stop where this checkout lacks ``commit`` (a shallow clone, or no
+    git history): it cannot judge results against it, and would run every
+    case again for hours. Checked once per commit."""
     if subprocess.run(['git', 'cat-file', '-e', commit + '^{commit}'],
-                      cwd=here, capture_output=True).returncode != 0:
+                      cwd=HERE, capture_output=True).returncode != 0:
         raise RuntimeError(
             'automate: commit %s, against which runs and records are '
             'checked, is not in the history of %s (a shallow clone, or no '
             '.git): run `git fetch --unshallow` there, or clone without '
-            '--depth.' % (commit, here))
+            '--depth.' % (commit, HERE))
+
+
+def made_since(code_version, commit):
+    """Whether the code that made a result (its ``code_version``, a commit
+    with or without ``+changes``) contains ``commit``: False when the
+    result's code is unknown to this checkout's history; an error where
+    the checkout lacks ``commit`` itself (:func:`require_commit`)."""
+    require_commit(commit)
     if not code_version or code_version == 'unknown':
         return False
     made = code_version.split('+')[0]
     return subprocess.run(['git', 'merge-base', '--is-ancestor', commit,
-                           made], cwd=here,
+                           made], cwd=HERE,
                           capture_output=True).returncode == 0
 
 
@@ -449,8 +459,7 @@ def plot_error_vs_time(path, times, errors, labels):
 def load_example(name):
     import importlib.util
     spec = importlib.util.spec_from_file_location(
-        name, os.path.join(os.path.dirname(os.path.abspath(__file__)),
-                           'examples', name + '.py'))
+        name, os.path.join(HERE, 'examples', name + '.py'))
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     return module

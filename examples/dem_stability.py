@@ -88,7 +88,7 @@ class StabilityCase(SPHDEMApplication):
 
     def create_particles(self):
         o = self.options
-        radii, _, _, _ = self._pair()
+        radii = self._pair()[0]
         gap = o.speed * self.t_hit
         if o.target == 'wall':
             x = np.array([-WALL_X + R + gap, WALL_X - R - gap])
