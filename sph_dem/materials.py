@@ -71,6 +71,41 @@ def hertz_max_overlap(E_star, R_star, m_star, v):
     return (15 * m_star * v ** 2 / (16 * E_star * R_star ** 0.5)) ** 0.4
 
 
+def squeezed_row(radii, clearance, gap, particle, wall):
+    r"""A row of spheres (or unit-depth disks) of ``radii`` pressed between
+    two walls ``clearance`` apart, such as a prescribed stirrer's face at
+    its turn and the tank wall, each contact engaging ``gap`` before the
+    surfaces touch (:class:`sph_dem.body_contact.BodyContact`).
+
+    The walls squeeze the row by
+    :math:`s = \sum 2R_k + (n+1)\,g - \text{clearance}` whatever the force,
+    and at rest one force :math:`F` runs through its :math:`n+1` elastic
+    Hertz contacts, :math:`\sum_c (F/k_c)^{2/3} = s` with
+    :math:`k_c = \tfrac43 E^*_c\sqrt{R^*_c}`.
+
+    Returns ``(F, depths)``: the force [N, or N/m for disks] and each
+    contact's depth from where it engages [m], wall first. Zero force when
+    the row fits (:math:`s \le 0`). A depth beyond ``gap`` is an overlap
+    of the surfaces."""
+    radii = [float(r) for r in radii]
+    e_pair = effective_modulus(particle, particle)
+    e_wall = effective_modulus(particle, wall)
+    stiffness = ([4.0 / 3.0 * e_wall * sqrt(radii[0])] +
+                 [4.0 / 3.0 * e_pair * sqrt(a * b / (a + b))
+                  for a, b in zip(radii, radii[1:])] +
+                 [4.0 / 3.0 * e_wall * sqrt(radii[-1])])
+    squeeze = 2.0 * sum(radii) + (len(radii) + 1) * gap - clearance
+    if squeeze <= 0.0:
+        return 0.0, [0.0] * len(stiffness)
+
+    def depth(F):
+        return sum((F / k) ** (2.0 / 3.0) for k in stiffness)
+
+    F = brentq(lambda F: depth(F) - squeeze, 0.0,
+               max(stiffness) * squeeze ** 1.5)
+    return F, [(F / k) ** (2.0 / 3.0) for k in stiffness]
+
+
 # ----------------------------------------------------------------------------
 # Restitution
 

@@ -149,6 +149,53 @@ def test_impeller_blades_pass_above_a_disk_lying_on_the_floor():
     assert lowest < 2 * module.D + 3 * app.dx
 
 
+def test_squeezed_row_of_one_disk_against_hand_values():
+    """One disk of R = 0.05 m between walls 2 R + 2 g - 0.002 m apart: each
+    contact is 0.001 m deep, F = 4/3 E* sqrt(R) 0.001^1.5 with 1 / E* =
+    (1 - 0.23^2) / 1e9 + (1 - 0.3^2) / 69e9, E* = 1.04135e9 Pa: F =
+    9,818 N/m. A row that fits is not squeezed."""
+    from sph_dem.materials import Material, squeezed_row
+    disk, wall = Material(1e9, 0.23), Material(69e9, 0.3)
+    F, depths = squeezed_row([0.05], 0.1 + 2 * 0.022 - 0.002, 0.022, disk,
+                             wall)
+    assert depths == pytest.approx([0.001, 0.001], rel=1e-9)
+    assert F == pytest.approx(9818.0, rel=1e-4)
+    assert squeezed_row([0.05, 0.05], 0.3, 0.022, disk, wall)[0] == 0.0
+
+
+def test_paddle_turn_squeezes_two_large_disks_beyond_the_overlap_bound():
+    """At its turns the study's paddle (width D, centre 3 D from the wall)
+    leaves 2.5 D = 0.275 m to the wall. A row of two disks and their three
+    contact gaps (dx = D / 5) takes more: the prescribed paddle squeezes it
+    to 47 kN/m for two D = 0.11 m disks, their contact still 0.0055 m into
+    its gap, and to 579 kN/m for two of the size-ratio case's large disks,
+    their surfaces 8.1 % of R into each other, beyond the 1 % bound
+    (paddle_size_ratio_1.2_v3 stopped there, docs/stirred_tank.md)."""
+    from types import SimpleNamespace
+
+    from conftest import load_example
+    from sph_dem.materials import Material, squeezed_row
+    module = load_example('stirred_tank_mixing')
+    app = module.StirredTankMixing()
+    app.options = SimpleNamespace(stirrer='paddle', speed=3.0)
+    D = module.D
+    app.dx = dx = D / 5
+    _, centre, motion, boxes = app.stirrer_shape()
+    (lo, hi), = boxes
+    turn = centre[0] + motion.direction * motion.length
+    clearance = module.WIDTH - (turn + 0.5 * (hi[0] - lo[0]))
+    assert clearance == pytest.approx(2.5 * D)
+    disk, wall = Material(**app.PARTICLE), Material(**app.WALL)
+    F, depths = squeezed_row([0.5 * D] * 2, clearance, dx, disk, wall)
+    assert F == pytest.approx(47.3e3, rel=2e-3)
+    assert depths[1] == pytest.approx(0.0055, abs=1e-4) and depths[1] < dx
+    R = 0.6 * D
+    F, depths = squeezed_row([R] * 2, clearance, dx, disk, wall)
+    assert F == pytest.approx(579e3, rel=2e-3)
+    assert (depths[1] - dx) / R == pytest.approx(0.081, abs=1e-3)
+    assert (depths[1] - dx) / R > app.MAX_OVERLAP
+
+
 @pytest.mark.parametrize('args, word', [
     (['--densities', '1050'], '--densities'),
     (['--snapshots', '1,x'], '--snapshots'),
