@@ -56,6 +56,7 @@ import numpy as np
 
 from sph_dem.analysis import BodyHistory
 from sph_dem.app import StirredTankApplication, draw_disks
+from sph_dem.materials import Material, squeezed_row
 from sph_dem.geometry import (add_surface_layer, ball, box_union,
                               lattice_box, particle_array, round_bodies,
                               solid_body, still_water_tank, union)
@@ -200,12 +201,35 @@ class StirredTankMixing(StirredTankApplication):
                                       ramp=1.0)
         return inside, centre, motion, boxes
 
+    def squeeze_at_the_turns(self):
+        """How deep two of the largest disks in a row between the paddle's
+        face at its turns and the end wall are pressed into each other
+        beyond the contact gap, over their radius (the prescribed paddle
+        squeezes such a row whatever the force; materials.squeezed_row)."""
+        _, centre, motion, boxes = self.stirrer_shape()
+        (lo, hi), = boxes
+        turn = centre[0] + motion.direction * motion.length
+        clearance = WIDTH - (turn + 0.5 * (hi[0] - lo[0]))
+        r = max(self.radii())
+        _, depths = squeezed_row([r, r], clearance, self.dx,
+                                 Material(**self.PARTICLE),
+                                 Material(**self.WALL))
+        return (depths[1] - self.dx) / r
+
     def create_particles(self):
         o, dx = self.options, self.dx
         layers = wall_layers(self.scheme.get_kernel(), o.hdx)
         centres, pop = self.disk_centres()
         radius = np.where(pop == 0, *self.radii())
         stir_inside, _, motion, boxes = self.stirrer_shape()
+        squeeze = self.squeeze_at_the_turns() if o.stirrer == 'paddle' \
+            else 0.0
+        if squeeze > o.max_overlap:
+            print('sph_dem: warning: two disks of radius %g m in a row at '
+                  'the paddle\'s turn would be pressed %.1f %% of R into '
+                  'each other (bound %g %%, --max-overlap); the run stops if '
+                  'such a row forms (docs/stirred_tank.md).'
+                  % (max(self.radii()), 100 * squeeze, 100 * o.max_overlap))
 
         in_disks = [ball(c, r) for c, r in zip(centres, radius)]
         fluid, wall = still_water_tank(dx, WIDTH, DEPTH, WALL_HEIGHT, o.hdx,

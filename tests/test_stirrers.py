@@ -194,6 +194,11 @@ def test_paddle_turn_squeezes_two_large_disks_beyond_the_overlap_bound():
     assert F == pytest.approx(579e3, rel=2e-3)
     assert (depths[1] - dx) / R == pytest.approx(0.081, abs=1e-3)
     assert (depths[1] - dx) / R > app.MAX_OVERLAP
+    # What the example warns of at the start of a paddle run.
+    app.options.size_ratio = 1.2
+    assert app.squeeze_at_the_turns() == pytest.approx(0.081, abs=1e-3)
+    app.options.size_ratio = 1.0
+    assert app.squeeze_at_the_turns() < 0.0
 
 
 @pytest.mark.parametrize('args, word', [
