@@ -56,10 +56,10 @@ import numpy as np
 
 from sph_dem.analysis import BodyHistory
 from sph_dem.app import StirredTankApplication, draw_disks
-from sph_dem.materials import Material, squeezed_row
 from sph_dem.geometry import (add_surface_layer, ball, box_union,
                               lattice_box, particle_array, round_bodies,
                               solid_body, still_water_tank, union)
+from sph_dem.materials import Material, squeezed_row
 from sph_dem.mixing import mixing_series
 from sph_dem.scheme import PlaneWall, SPHDEMScheme
 from sph_dem.stirrers import PaddleMotion, RotatingImpeller
