@@ -201,17 +201,21 @@ class StirredTankMixing(StirredTankApplication):
                                       ramp=1.0)
         return inside, centre, motion, boxes
 
+    def clearance_at_the_turns(self):
+        """Distance from the paddle's face at its turns to the end wall."""
+        _, centre, motion, boxes = self.stirrer_shape()
+        (lo, hi), = boxes
+        turn = centre[0] + motion.direction * motion.length
+        return WIDTH - (turn + 0.5 * (hi[0] - lo[0]))
+
     def squeeze_at_the_turns(self):
         """How deep two of the largest disks in a row between the paddle's
         face at its turns and the end wall are pressed into each other
         beyond the contact gap, over their radius (the prescribed paddle
         squeezes such a row whatever the force; materials.squeezed_row)."""
-        _, centre, motion, boxes = self.stirrer_shape()
-        (lo, hi), = boxes
-        turn = centre[0] + motion.direction * motion.length
-        clearance = WIDTH - (turn + 0.5 * (hi[0] - lo[0]))
         r = max(self.radii())
-        _, depths = squeezed_row([r, r], clearance, self.dx,
+        _, depths = squeezed_row([r, r], self.clearance_at_the_turns(),
+                                 self.dx,
                                  Material(**self.PARTICLE),
                                  Material(**self.WALL))
         return (depths[1] - self.dx) / r

@@ -180,10 +180,7 @@ def test_paddle_turn_squeezes_two_large_disks_beyond_the_overlap_bound():
     app.options = SimpleNamespace(stirrer='paddle', speed=3.0)
     D = module.D
     app.dx = dx = D / 5
-    _, centre, motion, boxes = app.stirrer_shape()
-    (lo, hi), = boxes
-    turn = centre[0] + motion.direction * motion.length
-    clearance = module.WIDTH - (turn + 0.5 * (hi[0] - lo[0]))
+    clearance = app.clearance_at_the_turns()
     assert clearance == pytest.approx(2.5 * D)
     disk, wall = Material(**app.PARTICLE), Material(**app.WALL)
     F, depths = squeezed_row([0.5 * D] * 2, clearance, dx, disk, wall)
