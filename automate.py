@@ -1234,15 +1234,22 @@ class StirredTankSafeguard(StirredTankResolution):
       with their spread over the last quarter and over random relabellings
       (``whole_run.md``), the mixing series of the pairs that both
       completed (``whole_run.png``), and the study's summary figure of the
-      proximity runs (``proximity_vs_speed.png``)."""
+      proximity runs (``proximity_vs_speed.png``);
+    - the control: ``control``'s case run again with the study's form and
+      other output times, so that its steps differ from the study's run
+      near each output (PySPH shortens a step to land on an output): how
+      far two runs of one form part by themselves over 11 s, beside how far
+      the two forms' runs do (``whole_run.md``, ``whole_run.png``)."""
     resolutions = (5, 6)
     fast_whole_runs = ('paddle_rho_2500_v5',)
+    # 44 outputs (every 0.25 s) instead of the study's 40 (every 0.275 s).
+    control = ('paddle_rho_1050_v3', dict(n_frames=44))
 
     def get_name(self):
         return 'stirred_tank_safeguard'
 
     def case_since(self, name):
-        whole = {own: opts for _, opts, own, _ in self.whole}
+        whole = {own: opts for _, opts, own, _, _ in self.whole}
         return self.study.since_for(whole[name]) if name in whole else \
             StirredTankStudy.since
 
@@ -1256,12 +1263,18 @@ class StirredTankSafeguard(StirredTankResolution):
                       for n, path in zip(self.resolutions, paths)]
         self.study = StirredTankStudy(self.sim_dir, self.out_dir)
         # Each whole run: the case's name and the study's options, and this
-        # problem's run of it with the proximity form.
+        # problem's run of it (with the proximity form, or the control), its
+        # options and what the tables call it.
         self.whole = [(name, opts, name + '_proximity',
-                       dict(opts, body_guard='proximity'))
+                       dict(opts, body_guard='proximity'), 'proximity')
                       for name, opts in self.study._runs()
                       if opts['speed'] < 5 or name in self.fast_whole_runs]
-        for _, _, run_name, opts in self.whole:
+        name, changes = self.control
+        opts = dict(self.study._runs())[name]
+        self.whole.append((name, opts, name + '_control',
+                           dict(opts, **changes), 'control (surface, %d '
+                           'outputs)' % changes['n_frames']))
+        for _, _, run_name, opts, _ in self.whole:
             path = self.input_path(run_name)
             self.cases.append(Simulation(path, PY + 'stirred_tank_mixing.py',
                                          job_info=JOB, **opts,
@@ -1312,12 +1325,13 @@ class StirredTankSafeguard(StirredTankResolution):
         rows, series, proximity = [], [], {}
         layering_sd = layering_chance_sd(*self.study.population_sizes)
         cases = self.cases[len(self.resolutions):]
-        for (name, opts, own_name, own_opts), own in zip(self.whole, cases):
+        for (name, opts, own_name, own_opts, own_label), own in zip(
+                self.whole, cases):
             theirs = Simulation(os.path.join(self.sim_dir, study, name), '')
             means = []
             for problem, run_name, case, case_opts, label in [
                     (self.get_name(), own_name, own, own_opts,
-                     '%s, proximity' % name),
+                     '%s, %s' % (name, own_label)),
                     (study, name, theirs, opts,
                      "%s, surface (the study's)" % name)]:
                 res, source = record_or_results(
@@ -1346,7 +1360,7 @@ class StirredTankSafeguard(StirredTankResolution):
                                     time_mean_error(values))
                 chance = e.get('mean_lacey_relabelled_sd_last_quarter')
                 means.append((label, m, quarter, chance))
-                if problem != study:
+                if case_opts.get('body_guard') == 'proximity':
                     add_final_point(proximity, name, opts['speed'], res)
                 shown = {k: '%.2f ± %.2f (%.2f)' % v
                          for k, v in quarter.items()}
@@ -1378,7 +1392,7 @@ class StirredTankSafeguard(StirredTankResolution):
                                        (d / chance_sd[key]))
                     return '%+.2f (%s)' % (d, ', '.join(spreads)) \
                         if spreads else '%+.2f' % d
-                rows.append(['%s, surface − proximity' % name, '', '',
+                rows.append(['%s, surface − %s' % (name, own_label), '', '',
                              difference('lacey'), '', difference('layering'),
                              difference('mean_up'), '',
                              difference('resting'), '', '', ''])

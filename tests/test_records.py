@@ -303,14 +303,27 @@ def test_safeguard_comparison_reads_the_study_run_and_its_own(tmp_path,
     assert rows()[1][1].startswith('outdated run')
 
 
+def whole_run_rows(table, name, own):
+    """The rows of ``whole_run.md`` for case ``name`` beside its run
+    labelled ``own``: that run's, the study's and, when both completed,
+    their difference."""
+    lines = [r.split(' | ') for r in table.read_text().splitlines()[2:]]
+    start = [r[0] for r in lines].index('| %s, %s' % (name, own))
+    theirs = ("| %s, surface (the study's)" % name,
+              '| %s, surface − %s' % (name, own))
+    return lines[start:start + 1] + [r for r in lines[start + 1:start + 3]
+                                     if r[0] in theirs]
+
+
 def synthetic_study_run(path, lacey, speed=3, density=1050, guard=None,
-                        scheme_guard=None, relabelled_sd=None):
+                        scheme_guard=None, relabelled_sd=None, n_frames=None):
     """A made-up completed run of a paddle case of the study to 11 s: Lacey
     index ``lacey`` +- 0.1, alternately every 0.5 s, mean height 1
     m, layering 0.2, none at rest, 0.9 off the floor; ``guard`` the
     ``--body-guard`` given, ``scheme_guard`` the form the scheme ran,
     ``relabelled_sd`` the Lacey index's relabelling s.d. (none by
-    default, as in the older runs)."""
+    default, as in the older runs), ``n_frames`` the ``--n-frames`` given
+    (none by default)."""
     import os
     import subprocess
     head = subprocess.run(['git', 'rev-parse', 'HEAD'], cwd=ROOT,
@@ -322,7 +335,8 @@ def synthetic_study_run(path, lacey, speed=3, density=1050, guard=None,
            't_final': 11.0,
            'parameters': dict(stirrer='paddle', speed=float(speed),
                               density=float(density), lid=True,
-                              body_guard=guard, **fast),
+                              body_guard=guard, n_frames=n_frames,
+                              **fast),
            'scheme': {'body_guard': scheme_guard or guard or 'proximity'},
            'errors': {'final_lacey_index': lacey,
                       'mean_lacey_last_quarter': lacey,
@@ -360,13 +374,15 @@ def test_safeguard_whole_run_sets_study_cases_beside_the_proximity_form(
     problem = automate.StirredTankSafeguard(str(tmp_path / 'outputs'),
                                             str(tmp_path / 'figures'))
     problem.setup()
-    names = [w[0] for w in problem.whole]
+    names = [w[0] for w in problem.whole if w[4] == 'proximity']
     assert len(names) == 13 and names[:2] == ['paddle_rho_1050_v1',
                                               'paddle_rho_1050_v3']
     assert 'paddle_rho_2500_v5' in names and 'paddle_rho_1050_v5' not in names
-    own = dict(zip(names, problem.cases[len(problem.resolutions):]))
+    own = {w[0]: case for w, case in zip(
+        problem.whole, problem.cases[len(problem.resolutions):])
+        if w[4] == 'proximity'}
     assert all('--body-guard=proximity' in c.command for c in own.values())
-    assert all(o['body_guard'] == 'surface' for _, o, _, _ in problem.whole)
+    assert all(w[1]['body_guard'] == 'surface' for w in problem.whole)
     study = tmp_path / 'outputs' / 'stirred_tank_study'
     # The proximity run of the 3 m/s case, made without --body-guard.
     synthetic_study_run(own['paddle_rho_1050_v3'].input_path(), 1.1)
@@ -375,8 +391,7 @@ def test_safeguard_whole_run_sets_study_cases_beside_the_proximity_form(
 
     def rows(name):
         problem.run()
-        return [r.split(' | ') for r in table.read_text().splitlines()[2:]
-                if r.startswith('| %s,' % name)]
+        return whole_run_rows(table, name, 'proximity')
     got = rows('paddle_rho_1050_v3')
     assert got[0][0] == '| paddle_rho_1050_v3, proximity'
     assert got[1][1].startswith('outdated run') and len(got) == 2
@@ -420,6 +435,49 @@ def test_safeguard_whole_run_sets_study_cases_beside_the_proximity_form(
     synthetic_study_run(own['paddle_rho_2500_v5'].input_path(), 0.7,
                         speed=5, density=2500, guard='surface')
     assert rows('paddle_rho_2500_v5')[0][1].startswith('outdated run')
+
+
+def test_safeguard_control_sets_the_study_run_beside_a_run_of_its_own_form(
+        tmp_path, monkeypatch):
+    """The control of ``StirredTankSafeguard``: the study's
+    ``paddle_rho_1050_v3`` run again with the surface form and 44 outputs
+    instead of 40, beside the study's run with the pair's difference; a
+    run with the study's 40 outputs does not count as the control, and the
+    control is not a proximity point."""
+    sys.path.insert(0, ROOT)
+    import automate
+    monkeypatch.setattr(automate, 'RECORD_DIR', str(tmp_path / 'records'))
+    problem = automate.StirredTankSafeguard(str(tmp_path / 'outputs'),
+                                            str(tmp_path / 'figures'))
+    problem.setup()
+    (name, opts, own_name, own_opts, label), = [
+        w for w in problem.whole if w[4] != 'proximity']
+    assert (name, own_name, label) == (
+        'paddle_rho_1050_v3', 'paddle_rho_1050_v3_control',
+        'control (surface, 44 outputs)')
+    assert own_opts == dict(opts, n_frames=44)
+    control = problem.cases[-1]
+    assert control.command.endswith('--body-guard=surface --n-frames=44')
+    study = tmp_path / 'outputs' / 'stirred_tank_study'
+    synthetic_study_run(str(study / 'paddle_rho_1050_v3'), 0.9,
+                        guard='surface', relabelled_sd=0.15)
+    synthetic_study_run(control.input_path(), 1.0, guard='surface')
+    table = tmp_path / 'figures' / 'stirred_tank_safeguard' / 'whole_run.md'
+    problem.run()
+    got = whole_run_rows(table, name, label)
+    assert len(got) == 2 and got[0][1].startswith('outdated run')
+    assert got[1][1].startswith('run (')
+    synthetic_study_run(control.input_path(), 1.0, guard='surface',
+                        n_frames=44)
+    problem.run()
+    got = whole_run_rows(table, name, label)
+    assert got[0][3] == '1.00 ± 0.10 (0.04)'
+    assert got[2][0] == '| paddle_rho_1050_v3, surface − control ' \
+        '(surface, 44 outputs)'
+    # -0.1 = sqrt(3) 0.1 / 0.1 = 1.7 standard errors, 0.1 / 0.15 = 0.67 of
+    # the study run's relabelling s.d.
+    assert got[2][3] == '-0.10 (-1.7 s.e., -0.7 chance s.d.)'
+    assert problem.proximity_points == {}
 
 
 def test_study_summary_reads_surface_runs_and_leaves_out_proximity_ones(
