@@ -1375,8 +1375,10 @@ class StirredTankSafeguard(StirredTankResolution):
                     '%.2g' % e['largest_overlap_over_R'],
                     '%.2g' % e['fluid_volume_change_rel']])
             if len(means) == 2:
-                # The figure: the pairs that both completed.
-                series += [(label, m) for label, m, _, _ in means]
+                # The figure: the pairs that both completed (the study's run
+                # of the control's case once).
+                series += [(label, m) for label, m, _, _ in means
+                           if label not in dict(series)]
                 first, second = [quarter for _, _, quarter, _ in means]
                 lacey_chance = [c for *_, c in means if c is not None]
                 chance_sd = {
