@@ -1265,15 +1265,16 @@ class StirredTankSafeguard(StirredTankResolution):
         # Each whole run: the case's name and the study's options, and this
         # problem's run of it (with the proximity form, or the control), its
         # options and what the tables call it.
+        study_runs = dict(self.study._runs())
         self.whole = [(name, opts, name + '_proximity',
                        dict(opts, body_guard='proximity'), 'proximity')
-                      for name, opts in self.study._runs()
+                      for name, opts in study_runs.items()
                       if opts['speed'] < 5 or name in self.fast_whole_runs]
         name, changes = self.control
-        opts = dict(self.study._runs())[name]
+        opts = study_runs[name]
         self.whole.append((name, opts, name + '_control',
-                           dict(opts, **changes), 'control (surface, %d '
-                           'outputs)' % changes['n_frames']))
+                           dict(opts, **changes), 'control (%s, %d outputs)'
+                           % (opts['body_guard'], changes['n_frames'])))
         for _, _, run_name, opts, _ in self.whole:
             path = self.input_path(run_name)
             self.cases.append(Simulation(path, PY + 'stirred_tank_mixing.py',
