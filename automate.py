@@ -992,10 +992,26 @@ class StirredTankStudy(ResumableProblem):
 
     def setup(self):
         self.cases = [Simulation(self.input_path(name),
-                                 PY + 'stirred_tank_mixing.py', job_info=JOB,
-                                 **opts, **resume_if_stopped(
-                                     self.input_path(name)))
+                                 PY + 'stirred_tank_mixing.py',
+                                 **self.threads(opts), **opts,
+                                 **resume_if_stopped(self.input_path(name)))
                       for name, opts in self._runs()]
+
+    @staticmethod
+    def threads(opts):
+        """How a case with ``opts`` runs: a 5 m/s case (175,032 steps
+        against the slower speeds' 76,200, its sound speed being 100 m/s
+        instead of 41.6) on both cores with PySPH's OpenMP loops, the others
+        on one core each, two at a time. Two threads made the 2D step 1.57
+        times faster than one (``benchmarks/openmp_threads.py``,
+        docs/stirred_tank.md), which shortens a 5 m/s case towards the
+        length of a session here; two cases on one thread each get more
+        done in all, and suit the slower speeds. The threads change neither
+        the physics nor the outputs, so they are not among the options a
+        record must match."""
+        if opts['speed'] >= 5:
+            return dict(job_info=dict(n_core=2, n_thread=2), openmp=None)
+        return dict(job_info=JOB)
 
     def run(self):
         """Summary of the cases that have run (``-m`` runs a subset, e.g.

@@ -3,6 +3,7 @@ results are kept, thinned, in ``docs/records`` and read back when the run's
 outputs are gone (another session, another machine)."""
 
 import json
+import os
 import sys
 
 import pytest
@@ -525,3 +526,27 @@ def test_study_population_sizes_are_the_examples(tmp_path):
         app._process_command_line()
         _, pop = app.disk_centres()
         assert tuple(np.bincount(pop)) == study.population_sizes, name
+
+
+def test_study_runs_the_5_m_s_cases_on_both_cores(tmp_path):
+    """``StirredTankStudy``: a 5 m/s case runs with ``--openmp`` on two
+    threads of two cores, a slower case on one thread of one core; the
+    threads are not among the options its results must match, so a record
+    made on one thread still counts."""
+    sys.path.insert(0, ROOT)
+    import automate
+    study = automate.StirredTankStudy(str(tmp_path), str(tmp_path / 'fig'))
+    study.setup()
+    speeds = dict((name, opts['speed']) for name, opts in study._runs())
+    assert sorted(set(speeds.values())) == [1, 3, 5]
+    for case in study.cases:
+        fast = speeds[case.name] == 5
+        assert case.job_info == (dict(n_core=2, n_thread=2) if fast
+                                 else dict(n_core=1, n_thread=1)), case.name
+        assert (' --openmp' in case.command) == fast, case.name
+    with open(os.path.join(ROOT, 'docs', 'records', 'stirred_tank_study',
+                           'paddle_rho_1050_v5.json')) as f:
+        one_thread = json.load(f)
+    assert one_thread['parameters']['openmp'] is False
+    assert automate.same_options(one_thread,
+                                 dict(study._runs())['paddle_rho_1050_v5'])
