@@ -4,10 +4,12 @@ Simulations go to ``outputs/<problem>/<case>/``, figures and tables to
 ``manuscript/figures/<problem>/``. automan's own options select a subset,
 e.g. ``python automate.py PoiseuilleProfile`` or ``python automate.py -h``.
 
-Every run but the 3D tank's is single-threaded and scheduled with one core
-of this 2-core machine (``n_core=1``), so at most two run at once, one per
-core; wall times in the error-against-run-time figures are those of such
-runs. The 3D tank runs on two threads and both cores (``StirredTank3D``).
+Every run but the 3D tank's and the stirred-tank study's 5 m/s cases is
+single-threaded and scheduled with one core of this 2-core machine
+(``n_core=1``), so at most two run at once, one per core; wall times in the
+error-against-run-time figures are those of such runs. The 3D tank
+(``StirredTank3D``) and the 5 m/s cases (``StirredTankStudy.threads``) run
+on two threads and both cores.
 """
 
 import functools
@@ -466,8 +468,9 @@ def load_example(name):
 
 
 class ChungOoiImpact(PySPHProblem):
-    """Paper Fig. 9: force against overlap and time, 3D and 2D, and the
-    errors of delta_max, F_max and contact time against the time step."""
+    """Paper Fig. 9: force against overlap and time (3D), and the errors
+    of delta_max, F_max and contact time against the time step (3D and
+    2D)."""
     steps = (10, 20, 50, 100, 200)
 
     def get_name(self):

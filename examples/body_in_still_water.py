@@ -78,6 +78,7 @@ class BodyInStillWater(SPHDEMApplication):
         require_choice('--shape', o.shape, ('square', 'disk'))
         require_non_negative('--settle', o.settle)
         require_positive('--E', o.E)
+        require_positive('--hdx', o.hdx)
         self.scheme.configure(c0=10.0 * np.sqrt(2 * G * DEPTH),
                               h0=o.hdx * o.dx, gravity=(0.0, -G, 0.0))
 

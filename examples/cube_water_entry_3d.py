@@ -77,6 +77,7 @@ class CubeWaterEntry3D(SPHDEMApplication):
         o = self.options
         require_positive('--side-dx', o.side_dx)
         require_non_negative('--gap', o.gap)
+        require_positive('--hdx', o.hdx)
         if o.side_dx % 2:
             raise ValueError('--side-dx must be even (the cube starts '
                              'centred on the free surface), got %d.'

@@ -45,6 +45,7 @@ class Bed(SPHDEMApplication):
         o = self.options
         require_choice('--dim', o.dim, (2, 3))
         require_positive('--n', o.n)
+        require_positive('--check-every', o.check_every)
         # A wide, shallow lattice: 10 layers of disks, 5 layers of spheres.
         self.layers = 10 if o.dim == 2 else 5
         self.columns = int(np.ceil((o.n / self.layers) ** (1 / (o.dim - 1))))

@@ -54,6 +54,7 @@ class ObliqueImpact(SPHDEMApplication):
         require_choice('--dim', o.dim, (2, 3))
         require_positive('--speed', o.speed)
         require_positive('--angle-step', o.angle_step)
+        require_positive('--steps-per-contact', o.steps_per_contact)
         self.angles = np.arange(0.0, 85.0 + 1e-9, o.angle_step)
         self.scheme.configure(dim=o.dim, contact=ContactModel(
             restitution=RESTITUTION, wall_restitution=RESTITUTION,

@@ -20,7 +20,7 @@ import numpy as np
 
 from sph_dem.app import SPHDEMApplication
 from sph_dem.geometry import sphere_array
-from sph_dem.materials import Material
+from sph_dem.materials import Material, effective_modulus
 from sph_dem.scheme import ContactModel, PlaneWall, SPHDEMScheme
 from sph_dem.validation import Watchdog, require_choice, require_positive
 
@@ -70,7 +70,7 @@ class SlidingSphere(SPHDEMApplication):
     def create_particles(self):
         o = self.options
         m = BALL.rho * (4 / 3 * np.pi * R ** 3 if o.dim == 3 else np.pi * R ** 2)
-        e_star = 1 / (2 * (1 - BALL.nu ** 2) / BALL.E)
+        e_star = effective_modulus(BALL, FLOOR)
         resting = (m * G / (4 / 3 * e_star * np.sqrt(R))) ** (2 / 3)
         centre = [np.array([0.0, -0.5]), np.full(2, R - resting)]
         centre += [np.zeros(2)] * (o.dim - 2)

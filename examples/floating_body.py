@@ -55,6 +55,7 @@ class FloatingBody(SPHDEMApplication):
         o = self.options
         require_positive('--b-dx', o.b_dx, 'Use e.g. 10 or 20.')
         require_positive('--average', o.average)
+        require_positive('--hdx', o.hdx)
         if not 0.0 < o.ratio < 1.0:
             raise ValueError('--ratio must be in (0, 1) for a floating body, '
                              'got %r.' % o.ratio)

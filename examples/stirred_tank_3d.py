@@ -55,7 +55,8 @@ from sph_dem.geometry import (add_surface_layer, ball, box_union,
 from sph_dem.mixing import mixing_series
 from sph_dem.scheme import PlaneWall, SPHDEMScheme
 from sph_dem.stirrers import RotatingImpeller
-from sph_dem.validation import Watchdog, require_positive
+from sph_dem.validation import (Watchdog, require_positive,
+                                 require_whole_cells)
 from sph_dem.walls import wall_layers
 
 RHO0, G, NU = 1000.0, 9.81, 1e-6
@@ -85,6 +86,9 @@ class StirredTank3D(StirredTankApplication):
         require_positive('--d-dx', o.d_dx, 'Use 4 (default) or more.')
         self.consume_stirred_tank_options()
         self.dx = D / o.d_dx
+        require_whole_cells('--d-dx', o.d_dx, self.dx, (LX, DEPTH,
+                            TANK_HEIGHT), 'Use an even number: 4 (default), '
+                            '6 or 8.')
         v_max = max(o.speed, np.sqrt(G * DEPTH))
         self.scheme.configure(c0=10 * v_max, h0=o.hdx * self.dx, u_max=v_max,
                               gravity=(0.0, -G, 0.0))

@@ -63,7 +63,8 @@ from sph_dem.materials import Material, squeezed_row
 from sph_dem.mixing import mixing_series
 from sph_dem.scheme import PlaneWall, SPHDEMScheme
 from sph_dem.stirrers import PaddleMotion, RotatingImpeller
-from sph_dem.validation import Watchdog, require_choice, require_positive
+from sph_dem.validation import (Watchdog, require_choice, require_positive,
+                                 require_whole_cells)
 from sph_dem.walls import wall_layers
 
 RHO0, G, NU = 1000.0, 9.81, 1e-6
@@ -125,6 +126,9 @@ class StirredTankMixing(StirredTankApplication):
         require_positive('--size-ratio', o.size_ratio)
         self.consume_stirred_tank_options()
         self.dx = D / o.d_dx
+        require_whole_cells('--d-dx', o.d_dx, self.dx, (WIDTH, DEPTH,
+                            WALL_HEIGHT), 'Use a whole number: 5 (default) '
+                            'to 10.')
         # The upper blocks' disks at least two spacings across, and those
         # blocks a gap apart from column to column: 6 D - 2 (3 r1 + gap)
         # >= gap, so r1 <= D - gap / 2.

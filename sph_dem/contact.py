@@ -119,8 +119,10 @@ def mindlin_tangential_force(hx=[0.0], hy=[0.0], hz=[0.0], k=0, nx=0.0,
 
 
 class DEMBodyForce(Equation):
-    r"""Starts the force and torque sums of DEM spheres from the weight
-    :math:`m\mathbf{g}` (zero torque). Must open the contact group."""
+    r"""Starts the force and torque sums of DEM spheres, or of a rigid
+    body's members, from the weight :math:`m\mathbf{g}` (zero torque;
+    with g = 0 it zeroes them, as the members' sums need: their bodies add
+    their own weight). Must come first in its group."""
 
     def __init__(self, dest, sources, gx=0.0, gy=0.0, gz=0.0):
         self.gx = gx

@@ -96,8 +96,9 @@ def sphere_array(name, centres, radius, material, dim, **props):
     ``setup_properties`` sets the moment of inertia from it.
     """
     if len(centres) != dim:
-        raise ValueError('sphere_array: %d coordinate arrays for dim = %d'
-                         % (len(centres), dim))
+        raise ValueError('sphere_array: %d coordinate arrays for dim = %d; '
+                         'give one array of centres per axis, [x, y] in 2D '
+                         'and [x, y, z] in 3D.' % (len(centres), dim))
     n = np.asarray(centres[0]).size
     rad = np.broadcast_to(np.asarray(radius, float), (n,)).copy()
     volume = 4.0 / 3.0 * np.pi * rad ** 3 if dim == 3 else np.pi * rad ** 2

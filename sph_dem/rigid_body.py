@@ -149,7 +149,9 @@ class RigidBodies:
             self.x = self._sum(m[:, None] * xm) / self.M[:, None]
         else:
             if len(mass_properties) != n:
-                raise ValueError('mass_properties: %d given for %d bodies'
+                raise ValueError('mass_properties: %d given for %d bodies; '
+                                 'give one MassProperties per body, in the '
+                                 'order of body_id.'
                                  % (len(mass_properties), n))
             self.M = np.array([p.mass for p in mass_properties], float)
             self.x = np.array([p.centre for p in mass_properties], float)

@@ -72,7 +72,8 @@ class RotatingImpeller:
             raise ValueError('RotatingImpeller: axis must be a unit vector, '
                              'got %r.' % (axis,))
         if ramp <= 0.0:
-            raise ValueError('RotatingImpeller: ramp must be positive.')
+            raise ValueError('RotatingImpeller: ramp must be positive (the '
+                             'spin-up time in seconds), got %r.' % (ramp,))
         self.rate = rate
         self.axis = axis
         self.start = start

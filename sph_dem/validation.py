@@ -26,6 +26,16 @@ def require_non_negative(name, value, fix=''):
                          % (name, value, fix))
 
 
+def require_whole_cells(name, value, dx, lengths, fix=''):
+    """The option ``name`` (``value``) sets the spacing ``dx``; each of the
+    scene's ``lengths`` must be a whole number of spacings."""
+    cells = np.asarray(lengths, float) / dx
+    if np.any(np.abs(cells - np.rint(cells)) > 1e-6 * np.maximum(cells, 1)):
+        raise ValueError('%s = %r gives dx = %g m, and the lengths %s m are '
+                         'not whole multiples of it. %s'
+                         % (name, value, dx, [float(v) for v in lengths], fix))
+
+
 def require_choice(name, value, choices):
     if value not in choices:
         raise ValueError('%s must be one of %s, got %r.'

@@ -351,6 +351,16 @@ def test_prescribed_spin_up_torque_has_its_gyroscopic_part():
     np.testing.assert_allclose(bodies.F[0], 0.0, atol=1e-9)
 
 
+@pytest.mark.parametrize('example, cls', [
+    ('floating_body', 'FloatingBody'),
+    ('body_in_still_water', 'BodyInStillWater'),
+    ('cube_water_entry_3d', 'CubeWaterEntry3D'),
+])
+def test_coupled_examples_name_a_bad_hdx(run_example, example, cls):
+    with pytest.raises(ValueError, match='--hdx must be a positive number'):
+        run_example(example, cls, '--hdx', '0')
+
+
 @pytest.mark.slow
 def test_neutral_body_in_still_water(run_example):
     """Buoyancy within 0.1 %, drift after release at most 0.01 D in 1 s, and

@@ -256,6 +256,16 @@ def test_scene_with_spheres_needs_a_contact_model():
 
 
 @pytest.mark.slow
+@pytest.mark.parametrize('example, cls, args', [
+    ('dem_bed', 'Bed', ['--check-every', '0']),
+    ('dem_oblique_impact', 'ObliqueImpact', ['--steps-per-contact', '0']),
+])
+def test_dem_examples_name_a_bad_option(run_example, example, cls, args):
+    with pytest.raises(ValueError, match='%s must be a positive number'
+                       % args[0]):
+        run_example(example, cls, *args)
+
+
 def test_chung_ooi_normal_impact(run_example):
     """Peak overlap, peak force and contact time against Hertz theory, 3D
     and 2D: measured 1.2e-4 to 2.9e-4 (relative)."""

@@ -211,11 +211,21 @@ def test_paddle_turn_squeezes_two_large_disks_beyond_the_overlap_bound():
     (['--size-ratio', '1.75'], '--size-ratio'),
     # Disks under two spacings across.
     (['--size-ratio', '0.3'], '--size-ratio'),
+    # 15 D / dx = 82.5 spacings of fluid depth.
+    (['--d-dx', '5.5'], '--d-dx = 5.5 gives dx'),
 ])
 def test_stirred_tank_bad_input_is_a_clear_value_error(run_example, args,
                                                         word):
     with pytest.raises(ValueError, match=word):
         run_example('stirred_tank_mixing', 'StirredTankMixing', *args)
+
+
+def test_stirred_tank_3d_resolution_must_fit_the_tank(run_example):
+    """``stirred_tank_3d.py --d-dx 5``: 0.15 m of water is 37.5 spacings;
+    the error names the option and the values that fit."""
+    with pytest.raises(ValueError, match='--d-dx = 5.0 gives dx = 0.004 m.*'
+                       'Use an even number'):
+        run_example('stirred_tank_3d', 'StirredTank3D', '--d-dx', '5')
 
 
 @pytest.mark.slow
