@@ -30,7 +30,7 @@ from pysph.base.kernels import QuinticSpline  # noqa: E402
 from pysph.solver.application import Application  # noqa: E402
 from pysph.sph.scheme import AdamiHuAdamsScheme  # noqa: E402
 
-from sph_dem.geometry import block, box_walls, particle_array  # noqa: E402
+from sph_dem.geometry import still_water_tank  # noqa: E402
 from sph_dem.scheme import SPHDEMScheme  # noqa: E402
 from sph_dem.walls import wall_layers  # noqa: E402
 
@@ -61,14 +61,10 @@ class Tank(Application):
                                      tf=1e9, pfreq=10**9)
 
     def create_particles(self):
-        dx = self.dx
-        xy = block(dx, (0, 0), (self.width, self.height))
-        rho = RHO0 * (1 + G * (self.height - xy[1]) / self.c0 ** 2)
-        fluid = particle_array('fluid', xy, dx, rho, HDX)
         layers = wall_layers(QuinticSpline(dim=2), HDX)
-        wall = particle_array('wall', box_walls(
-            dx, (0, 0), (self.width, 1.2 * self.height), layers,
-            ('-x', '+x', '-y')), dx, RHO0, HDX)
+        fluid, wall = still_water_tank(self.dx, self.width, self.height,
+                                       1.2 * self.height, HDX, layers, RHO0,
+                                       self.c0, G)
         self.scheme.setup_properties([fluid, wall])
         return [fluid, wall]
 

@@ -23,7 +23,7 @@ import numpy as np
 from sph_dem.analysis import linf, load_output, output_files
 from sph_dem.analytic import hydrostatic_pressure
 from sph_dem.app import SPHDEMApplication
-from sph_dem.geometry import block, box_walls, particle_array
+from sph_dem.geometry import still_water_tank
 from sph_dem.scheme import SPHDEMScheme
 from sph_dem.validation import Watchdog, require_inside, require_positive
 from sph_dem.walls import wall_layers
@@ -82,17 +82,11 @@ class HydrostaticTank(SPHDEMApplication):
 
     def create_particles(self):
         o = self.options
-        dx, hdx, H = o.dx, o.hdx, o.height
-        fluid_xy = block(dx, (0.0, 0.0), (o.width, H))
-        K = RHO0 * self.scheme.c0 ** 2
-        rho = RHO0 * (1.0 + hydrostatic_pressure(fluid_xy[1], RHO0, G, H) / K)
-        fluid = particle_array('fluid', fluid_xy, dx, rho, hdx)
-        layers = wall_layers(self.scheme.get_kernel(), hdx)
-        wall = particle_array('wall', box_walls(
-            dx, (0.0, 0.0), (o.width, o.tank_height), layers,
-            ('-x', '+x', '-y')), dx, RHO0, hdx)
+        layers = wall_layers(self.scheme.get_kernel(), o.hdx)
+        fluid, wall = still_water_tank(o.dx, o.width, o.height,
+                                       o.tank_height, o.hdx, layers, RHO0,
+                                       self.scheme.c0, G)
         self.scheme.setup_properties([fluid, wall])
-        fluid.p[:] = K * (fluid.rho / RHO0 - 1.0)
         self.watchdog = Watchdog({'fluid': ((0.0, 0.0),
                                             (o.width, 2 * o.tank_height))})
         return [fluid, wall]
