@@ -54,9 +54,8 @@ REFS = {'Wu et al. 2014': 'wu_2014_falling_solid_y_position_exp_data.csv',
 
 
 def reference(name):
-    t, y = read_csv(os.path.join(refdata_dir('wu_2014_cube'), REFS[name]))
-    order = np.argsort(t)
-    return t[order], y[order]
+    return read_csv(os.path.join(refdata_dir('wu_2014_cube'), REFS[name]),
+                    sort=True)
 
 
 class CubeWaterEntry3D(SPHDEMApplication):

@@ -62,9 +62,7 @@ def reference(kind, density):
     'BEM' or 'SPH'."""
     path = os.path.join(refdata_dir(REF), 'sun_2018_falling_%d_rho_%s_data'
                         '.csv' % (density, kind))
-    x, y = read_csv(path)
-    order = np.argsort(x)
-    return x[order], y[order]
+    return read_csv(path, sort=True)
 
 
 START = (0.5 * WIDTH, DEPTH + 0.5 * D)     # centre, touching the water

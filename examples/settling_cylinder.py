@@ -41,8 +41,7 @@ FEM = ('settling_cylinder', 'hashemi_2012_falling_circular_cylinder_in_'
 
 
 def fem_velocity():
-    t, v = read_csv(os.path.join(refdata_dir(FEM[0]), FEM[1]))
-    return t, v
+    return read_csv(os.path.join(refdata_dir(FEM[0]), FEM[1]))
 
 
 class SettlingCylinder(SPHDEMApplication):

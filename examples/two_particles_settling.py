@@ -47,11 +47,9 @@ PREFIX = 'hashemi_2012_dkt_'
 
 def reference(source, particle):
     """(t, v) of the vertical velocity of disk 1 (upper) or 2 (lower)."""
-    t, v = read_csv(os.path.join(refdata_dir('dkt_two_particles'),
+    return read_csv(os.path.join(refdata_dir('dkt_two_particles'),
                                  '%s%s_p%d_velocity_vs_t.csv'
-                                 % (PREFIX, source, particle)))
-    order = np.argsort(t)
-    return t[order], v[order]
+                                 % (PREFIX, source, particle)), sort=True)
 
 
 class TwoParticlesSettling(SPHDEMApplication):

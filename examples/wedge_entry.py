@@ -58,9 +58,8 @@ REFS = {'experiment': 'experimental_Yettou_2016_velocity_data.csv',
 def reference(name):
     """(t [s], value) of a reference curve, sorted by time."""
     t, y = read_csv(os.path.join(refdata_dir('wedge_entry'),
-                                 PREFIX + REFS[name]))
-    order = np.argsort(t)
-    return 1e-3 * t[order], y[order]
+                                 PREFIX + REFS[name]), sort=True)
+    return 1e-3 * t, y
 
 
 def running_mean(t, f, window):

@@ -219,9 +219,13 @@ class BodyHistory:
         return dict(np.load(path))
 
 
-def read_csv(path):
-    """The two columns (x, y) of a reference CSV file (no header)."""
+def read_csv(path, sort=False):
+    """The two columns (x, y) of a reference CSV file (no header), in the
+    file's order or, with ``sort``, in the order of x (digitised curves
+    often come out of order)."""
     data = np.loadtxt(path, delimiter=',', ndmin=2)
+    if sort:
+        data = data[np.argsort(data[:, 0])]
     return data[:, 0], data[:, 1]
 
 

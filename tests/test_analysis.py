@@ -4,7 +4,7 @@ error of a time mean."""
 import numpy as np
 import pytest
 
-from sph_dem.analysis import observed_order, time_mean_error
+from sph_dem.analysis import observed_order, read_csv, time_mean_error
 
 SPACINGS = (1 / 4, 1 / 5, 1 / 6)   # dx / D at D/dx = 4, 5, 6
 
@@ -70,3 +70,12 @@ def test_time_mean_error_of_correlated_and_uncorrelated_series():
         np.std(white) / np.sqrt(n), rel=0.03)
     assert time_mean_error(np.ones(5)) == 0.0
     assert np.isnan(time_mean_error([1.0, 2.0]))
+
+
+def test_reference_csv_is_read_in_its_order_or_sorted_by_x(tmp_path):
+    path = tmp_path / 'curve.csv'
+    path.write_text('0.2,5\n0.1,4\n0.3,6\n')
+    x, y = read_csv(str(path))
+    assert list(x) == [0.2, 0.1, 0.3] and list(y) == [5, 4, 6]
+    x, y = read_csv(str(path), sort=True)
+    assert list(x) == [0.1, 0.2, 0.3] and list(y) == [4, 5, 6]
