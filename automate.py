@@ -28,10 +28,14 @@ from automan.api import Automator, PySPHProblem, Simulation  # noqa: E402
 from automan.automation import PySPHTask  # noqa: E402
 
 from sph_dem.analysis import convergence_order, git_version  # noqa: E402
+from sph_dem.app import SPHDEMApplication  # noqa: E402
 from sph_dem.checkpoint import live_run, read_checkpoint  # noqa: E402
 from sph_dem.mixing import layering_chance_sd  # noqa: E402
 
 JOB = dict(n_core=1, n_thread=1)
+# Options of how a case runs, not of what it computes (--resume, --openmp):
+# the results a case may use need not match them.
+RESUME_FREE_OPTIONS = SPHDEMApplication.RESUME_FREE_OPTIONS
 PY = 'python examples/'
 
 
@@ -268,7 +272,7 @@ class ResumableProblem(PySPHProblem):
             name = task_name.split('.', 1)[1]
             task.since = self.case_since(name)
             task.options = {k: v for k, v in options[name].items()
-                            if k != 'resume'}
+                            if k not in RESUME_FREE_OPTIONS}
             task.record = os.path.join(RECORD_DIR, self.get_name(),
                                        name + '.json')
         return requires
