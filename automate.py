@@ -33,9 +33,6 @@ from sph_dem.checkpoint import live_run, read_checkpoint  # noqa: E402
 from sph_dem.mixing import layering_chance_sd  # noqa: E402
 
 JOB = dict(n_core=1, n_thread=1)
-# Options of how a case runs, not of what it computes (--resume, --openmp):
-# the results a case may use need not match them.
-RESUME_FREE_OPTIONS = SPHDEMApplication.RESUME_FREE_OPTIONS
 PY = 'python examples/'
 
 
@@ -271,8 +268,11 @@ class ResumableProblem(PySPHProblem):
         for task_name, task in requires:
             name = task_name.split('.', 1)[1]
             task.since = self.case_since(name)
-            task.options = {k: v for k, v in options[name].items()
-                            if k not in RESUME_FREE_OPTIONS}
+            # How a case runs (--resume, --openmp), not what it computes,
+            # is left out of the options its results must match.
+            task.options = {
+                k: v for k, v in options[name].items()
+                if k not in SPHDEMApplication.RESUME_FREE_OPTIONS}
             task.record = os.path.join(RECORD_DIR, self.get_name(),
                                        name + '.json')
         return requires

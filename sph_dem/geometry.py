@@ -14,16 +14,24 @@ from pysph.base.utils import get_particle_array
 AXES = 'xyz'
 
 
+def whole_multiples(lengths, dx):
+    """Whether each of ``lengths`` is a whole number (one or more) of
+    spacings ``dx``, to rounding."""
+    n = np.asarray(lengths, float) / dx
+    nint = np.rint(n)
+    return bool(np.all(nint >= 1) and
+                np.all(np.abs(n - nint) <= 1e-6 * np.maximum(n, 1)))
+
+
 def _cells(name, lo, hi, dx):
     """Number of cells of size dx along each axis of [lo, hi]."""
-    n = (np.asarray(hi, float) - np.asarray(lo, float)) / dx
-    nint = np.rint(n).astype(int)
-    if np.any(nint < 1) or np.any(np.abs(n - nint) > 1e-6 * np.maximum(n, 1)):
+    extents = np.asarray(hi, float) - np.asarray(lo, float)
+    if not whole_multiples(extents, dx):
         raise ValueError(
             '%s: the extents %s are not whole multiples of dx = %g. Choose '
             'dx so that every side length divided by dx is an integer.'
             % (name, (np.asarray(hi) - np.asarray(lo)).tolist(), dx))
-    return nint
+    return np.rint(extents / dx).astype(int)
 
 
 def _centres(lo, dx, index_ranges):

@@ -9,6 +9,8 @@ application then keeps the outputs written so far.
 
 import numpy as np
 
+from .geometry import whole_multiples
+
 
 class SimulationUnstable(RuntimeError):
     """Raised by :class:`Watchdog` when a run must stop."""
@@ -29,8 +31,7 @@ def require_non_negative(name, value, fix=''):
 def require_whole_cells(name, value, dx, lengths, fix=''):
     """The option ``name`` (``value``) sets the spacing ``dx``; each of the
     scene's ``lengths`` must be a whole number of spacings."""
-    cells = np.asarray(lengths, float) / dx
-    if np.any(np.abs(cells - np.rint(cells)) > 1e-6 * np.maximum(cells, 1)):
+    if not whole_multiples(lengths, dx):
         raise ValueError('%s = %r gives dx = %g m, and the lengths %s m are '
                          'not whole multiples of it. %s'
                          % (name, value, dx, [float(v) for v in lengths], fix))
