@@ -28,7 +28,7 @@ from automan.api import Automator, PySPHProblem, Simulation  # noqa: E402
 from automan.automation import PySPHTask  # noqa: E402
 
 from sph_dem.analysis import convergence_order, git_version  # noqa: E402
-from sph_dem.app import SPHDEMApplication  # noqa: E402
+from sph_dem.app import SPHDEMApplication, load_example  # noqa: E402
 from sph_dem.checkpoint import live_run, read_checkpoint  # noqa: E402
 from sph_dem.mixing import layering_chance_sd  # noqa: E402
 
@@ -460,15 +460,6 @@ def plot_error_vs_time(path, times, errors, labels):
     fig.tight_layout()
     fig.savefig(path, dpi=200)
     plt.close(fig)
-
-
-def load_example(name):
-    import importlib.util
-    spec = importlib.util.spec_from_file_location(
-        name, os.path.join(HERE, 'examples', name + '.py'))
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
 
 
 class ChungOoiImpact(PySPHProblem):

@@ -22,7 +22,7 @@ import numpy as np
 
 os.environ.setdefault('OMP_WAIT_POLICY', 'PASSIVE')
 
-from examples_loader import load_example  # noqa: E402
+from sph_dem.app import load_example  # noqa: E402
 
 
 def run(module, tf, speed, single_rate):
@@ -46,7 +46,7 @@ def main():
     parser.add_argument('--tf', type=float, default=0.4)
     parser.add_argument('--speed', type=float, default=3.0)
     args = parser.parse_args()
-    module = load_example('stirred_tank_mixing.py')
+    module = load_example('stirred_tank_mixing')
     sub = run(module, args.tf, args.speed, single_rate=False)
     single = run(module, args.tf, args.speed, single_rate=True)
     D = module.D

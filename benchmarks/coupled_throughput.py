@@ -19,12 +19,12 @@ import time
 
 os.environ.setdefault('OMP_WAIT_POLICY', 'PASSIVE')
 
-from examples_loader import load_example  # noqa: E402
+from sph_dem.app import load_example  # noqa: E402
 
 from sph_dem.scheme import SPHDEMScheme  # noqa: E402
 
 
-ENTRY = load_example('cylinder_water_entry.py')
+ENTRY = load_example('cylinder_water_entry')
 
 
 class FluidOnly(ENTRY.CylinderWaterEntry):

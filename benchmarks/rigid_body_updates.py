@@ -31,7 +31,7 @@ os.environ.setdefault('OMP_WAIT_POLICY', 'PASSIVE')
 import numpy as np  # noqa: E402
 
 import sph_dem.rigid_body as rigid_body  # noqa: E402
-from examples_loader import load_example  # noqa: E402
+from sph_dem.app import load_example  # noqa: E402
 from sph_dem.checkpoint import (array_state, object_state,  # noqa: E402
                                 restore_object_state)
 from stirred_tank_profile import resumed_application  # noqa: E402
@@ -95,7 +95,7 @@ def main():
     if args.checkpoint:
         app, argv = resumed_application(args.checkpoint, out, False)
     else:
-        app = load_example('stirred_tank_mixing.py').StirredTankMixing()
+        app = load_example('stirred_tank_mixing').StirredTankMixing()
         argv = ['-d', out, '--n-frames', '1']
     app.setup(argv)
     body_sets = app.scheme.bodies

@@ -27,7 +27,7 @@ import time
 
 os.environ.setdefault('OMP_WAIT_POLICY', 'PASSIVE')
 
-from examples_loader import load_example  # noqa: E402
+from sph_dem.app import load_example  # noqa: E402
 
 KERNELS = (('quintic spline, h = 1.2 dx',
             ['--kernel', 'QuinticSpline', '--hdx', '1.2']),
@@ -57,7 +57,7 @@ def main():
     parser.add_argument('--openmp', action='store_true',
                         help="PySPH's --openmp (threads: OMP_NUM_THREADS).")
     args = parser.parse_args()
-    module = load_example('stirred_tank_3d.py')
+    module = load_example('stirred_tank_3d')
     extra = ['--openmp'] if args.openmp else []
     best = {}
     for _ in range(args.repeat):

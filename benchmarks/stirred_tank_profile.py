@@ -44,7 +44,7 @@ import time
 
 os.environ.setdefault('OMP_WAIT_POLICY', 'PASSIVE')
 
-from examples_loader import load_example  # noqa: E402
+from sph_dem.app import load_example  # noqa: E402
 
 
 # Python-side functions of sph_dem, by what they do.
@@ -124,9 +124,9 @@ def resumed_application(run_dir, out, openmp):
         if not a.startswith('--resume'):
             argv.append(a)
     argv += ['-d', out, '--resume'] + (['--openmp'] if openmp else [])
-    script = {'stirred_tank_mixing': ('stirred_tank_mixing.py',
+    script = {'stirred_tank_mixing': ('stirred_tank_mixing',
                                       'StirredTankMixing'),
-              'stirred_tank_3d': ('stirred_tank_3d.py', 'StirredTank3D')}
+              'stirred_tank_3d': ('stirred_tank_3d', 'StirredTank3D')}
     module, cls = script[info['fname']]
     return getattr(load_example(module), cls)(fname=info['fname']), argv
 
@@ -153,11 +153,11 @@ def main():
     if args.checkpoint:
         app, argv = resumed_application(args.checkpoint, out, args.openmp)
     elif args.dim == 2:
-        app = load_example('stirred_tank_mixing.py').StirredTankMixing()
+        app = load_example('stirred_tank_mixing').StirredTankMixing()
         argv += ['--stirrer', args.stirrer, '--speed',
                  str(3.0 if args.speed is None else args.speed)]
     else:
-        app = load_example('stirred_tank_3d.py').StirredTank3D()
+        app = load_example('stirred_tank_3d').StirredTank3D()
         args.stirrer = 'impeller'
         if args.speed is not None:
             argv += ['--speed', str(args.speed)]

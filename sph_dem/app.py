@@ -26,6 +26,7 @@ Adds to PySPH's ``Application`` what every example needs:
 """
 
 import atexit
+import importlib.util
 import os
 import time
 import warnings
@@ -49,6 +50,29 @@ from .validation import SimulationUnstable  # noqa: E402
 # fault of the run.
 warnings.filterwarnings('ignore', message='Creating a dataset without '
                         'passing data or dtype', module='pysph.solver.output')
+
+
+EXAMPLES_DIR = os.path.join(os.path.dirname(os.path.dirname(
+    os.path.abspath(__file__))), 'examples')
+
+
+def load_example(name):
+    """Import the example script ``examples/<name>.py`` of this checkout as
+    a module (not run: an example runs only as ``__main__``), for
+    automate.py, the tests and the benchmarks, which reuse an example's
+    constants, geometry or Application. The examples are scripts beside the
+    package, not part of it: they are found from a clone, with sph_dem
+    installed from it (``pip install -e .``)."""
+    path = os.path.join(EXAMPLES_DIR, name + '.py')
+    if not os.path.isfile(path):
+        raise FileNotFoundError(
+            'no example %r: %s does not exist. Name a script of %s without '
+            '".py", from a clone with sph_dem installed from it '
+            '(pip install -e .).' % (name, path, EXAMPLES_DIR))
+    spec = importlib.util.spec_from_file_location(name, path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
 
 
 class SPHDEMApplication(Application):

@@ -1,7 +1,8 @@
-import importlib.util
 import os
 
 import pytest
+
+from sph_dem.app import load_example
 
 os.environ.setdefault('OMP_WAIT_POLICY', 'PASSIVE')
 
@@ -18,15 +19,6 @@ def equation_rows(scheme):
     """(equation class, dest, sources) of every equation of a scheme."""
     return [(type(eq).__name__, eq.dest, tuple(eq.sources or ()))
             for eq in scheme_equations(scheme)]
-
-
-def load_example(name):
-    """Import ``examples/<name>.py`` as a module."""
-    path = os.path.join(ROOT, 'examples', name + '.py')
-    spec = importlib.util.spec_from_file_location('example_' + name, path)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
 
 
 def example_scene(app, argv):

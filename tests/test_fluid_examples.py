@@ -69,6 +69,12 @@ def test_bad_input_is_a_clear_value_error(run_example, example, cls, args,
 
 
 @pytest.mark.slow
+def test_an_example_that_is_not_there_is_named():
+    with pytest.raises(FileNotFoundError, match="no example 'poiseuile'"):
+        load_example('poiseuile')
+    assert load_example('poiseuille').__name__ == 'poiseuille'
+
+
 def test_poiseuille_short_run_matches_series(run_example):
     app = run_example('poiseuille', 'Poiseuille', '--dx', '0.05', '--tf', '5')
     res = read_results(app.output_dir)
