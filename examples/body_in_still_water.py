@@ -33,7 +33,7 @@ from sph_dem.geometry import (particle_array, round_body, shrunk, solid_body,
                               still_water_tank, add_surface_layer)
 from sph_dem.body_contact import BodyContact
 from sph_dem.materials import Material
-from sph_dem.scheme import PlaneWall, SPHDEMScheme
+from sph_dem.scheme import SPHDEMScheme, box_planes
 from sph_dem.validation import (Watchdog, require_choice,
                                 require_non_negative, require_positive)
 from sph_dem.walls import wall_layers
@@ -137,9 +137,8 @@ class BodyInStillWater(SPHDEMApplication):
         contact = BodyContact(
             Material(o.E, 0.3, o.ratio * RHO0),
             radius=[0.5 * SIDE] if o.shape == 'disk' else None,
-            planes=[PlaneWall((0, 0, 0), (0, 1, 0)),
-                    PlaneWall((0, 0, 0), (1, 0, 0)),
-                    PlaneWall((WIDTH, 0, 0), (-1, 0, 0))],
+            planes=box_planes((0, 0), (WIDTH, 1.2 * DEPTH),
+                              ('-y', '-x', '+x')),
             wall_material=Material(69e9, 0.3, 2700.0), restitution=0.5,
             wall_restitution=0.5, point_radius=0.5 * dx, gap=GAP * dx)
         self.bodies = self.scheme.make_rigid_bodies(

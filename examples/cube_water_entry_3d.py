@@ -39,7 +39,7 @@ from sph_dem.body_contact import BodyContact
 from sph_dem.geometry import (particle_array, shrunk, solid_body,
                               still_water_tank, add_surface_layer)
 from sph_dem.materials import Material
-from sph_dem.scheme import PlaneWall, SPHDEMScheme
+from sph_dem.scheme import SPHDEMScheme, box_planes
 from sph_dem.validation import (Watchdog, require_non_negative,
                                  require_positive)
 from sph_dem.walls import wall_layers
@@ -117,11 +117,8 @@ class CubeWaterEntry3D(SPHDEMApplication):
                               body_id=np.zeros(xyz[0].size, int))
         add_surface_layer(cube, self.inside, xyz, dx)
         self.scheme.setup_properties([fluid, wall, cube])
-        planes = [PlaneWall((0, 0, 0), (0, 1, 0)),
-                  PlaneWall((0, 0, 0), (1, 0, 0)),
-                  PlaneWall((LX, 0, 0), (-1, 0, 0)),
-                  PlaneWall((0, 0, 0), (0, 0, 1)),
-                  PlaneWall((0, 0, LZ), (0, 0, -1))]
+        planes = box_planes((0, 0, 0), (LX, DEPTH + SIDE, LZ),
+                            ('-y', '-x', '+x', '-z', '+z'))
         contact = BodyContact(
             Material(1e8, 0.3, RHO_B), planes=planes,
             wall_material=Material(3e9, 0.35, 1200.0), restitution=0.3,

@@ -22,7 +22,7 @@ from scipy.spatial import cKDTree
 from sph_dem.app import SPHDEMApplication
 from sph_dem.geometry import sphere_array
 from sph_dem.materials import Material
-from sph_dem.scheme import ContactModel, PlaneWall, SPHDEMScheme
+from sph_dem.scheme import ContactModel, SPHDEMScheme, box_planes
 from sph_dem.validation import Watchdog, require_choice, require_positive
 
 R, G = 5e-3, 9.81
@@ -56,15 +56,8 @@ class Bed(SPHDEMApplication):
         lo = [0.0] * o.dim
         hi = [self.width] * o.dim
         hi[1] = 2 * self.height
-        planes = []
-        for axis in range(o.dim):
-            n = [0.0, 0.0, 0.0]
-            n[axis] = 1.0
-            p = [0.0, 0.0, 0.0]
-            planes.append(PlaneWall(tuple(p), tuple(n)))
-            n[axis] = -1.0
-            p[axis] = hi[axis]
-            planes.append(PlaneWall(tuple(p), tuple(n)))
+        planes = box_planes(lo, hi, [side + axis for axis in 'xyz'[:o.dim]
+                                     for side in '-+'])
         self.box = (lo, hi)
         self.scheme.configure(dim=o.dim, gravity=(0.0, -G, 0.0),
                               contact=ContactModel(

@@ -53,7 +53,7 @@ from sph_dem.geometry import (add_surface_layer, ball, box_union,
                               lattice_box, particle_array, round_bodies,
                               solid_body, still_water_tank, union)
 from sph_dem.mixing import mixing_series
-from sph_dem.scheme import PlaneWall, SPHDEMScheme
+from sph_dem.scheme import SPHDEMScheme, box_planes
 from sph_dem.stirrers import RotatingImpeller
 from sph_dem.validation import (Watchdog, require_positive,
                                  require_whole_cells)
@@ -165,11 +165,8 @@ class StirredTank3D(StirredTankApplication):
         self.scheme.setup_properties([fluid, wall, spheres, impeller])
         self.make_stirrer(fluid, impeller, 'impeller', imp_mass, motion,
                           imp_inside, imp_xyz)
-        planes = [PlaneWall((0, 0, 0), (0, 1, 0)),
-                  PlaneWall((0, 0, 0), (1, 0, 0)),
-                  PlaneWall((LX, 0, 0), (-1, 0, 0)),
-                  PlaneWall((0, 0, 0), (0, 0, 1)),
-                  PlaneWall((0, 0, LZ), (0, 0, -1))]
+        planes = box_planes((0, 0, 0), (LX, TANK_HEIGHT, LZ),
+                            ('-y', '-x', '+x', '-z', '+z'))
         self.make_particle_bodies(spheres, 'sphere_bodies', masses,
                                   np.full(len(centres), r), planes,
                                   v_max=max(o.speed, 1.0))

@@ -61,7 +61,7 @@ from sph_dem.geometry import (add_surface_layer, ball, box_union,
                               solid_body, still_water_tank, union)
 from sph_dem.materials import Material, squeezed_row
 from sph_dem.mixing import mixing_series
-from sph_dem.scheme import PlaneWall, SPHDEMScheme
+from sph_dem.scheme import SPHDEMScheme, box_planes
 from sph_dem.stirrers import PaddleMotion, RotatingImpeller
 from sph_dem.validation import (Watchdog, require_choice, require_positive,
                                  require_whole_cells)
@@ -260,11 +260,8 @@ class StirredTankMixing(StirredTankApplication):
         self.scheme.setup_properties([fluid, wall, disks, stirrer])
         self.make_stirrer(fluid, stirrer, 'stirrer', st_mass, motion,
                           stir_inside, st_xy)
-        planes = [PlaneWall((0, 0, 0), (0, 1, 0)),
-                  PlaneWall((0, 0, 0), (1, 0, 0)),
-                  PlaneWall((WIDTH, 0, 0), (-1, 0, 0))]
-        if o.lid:
-            planes.append(PlaneWall((0, WALL_HEIGHT, 0), (0, -1, 0)))
+        planes = box_planes((0, 0), (WIDTH, WALL_HEIGHT), ('-y', '-x', '+x')
+                            + (('+y',) if o.lid else ()))
         self.make_particle_bodies(disks, 'disk_bodies', masses, radius,
                                   planes, v_max=max(o.speed, 4.0))
         # Without a lid, splash may rise above the walls and fall back (at

@@ -49,6 +49,16 @@ def block(dx, lo, hi):
     return _centres(np.asarray(lo, float), dx, [(0, k) for k in n])
 
 
+def check_faces(caller, faces, dim):
+    """Raise a ValueError naming ``caller`` for a face of ``faces`` that is
+    not one of a box in ``dim`` dimensions: '-x', '+x', '-y', ... ."""
+    for face in faces:
+        if len(face) != 2 or face[0] not in '+-' or \
+                face[1] not in AXES[:dim]:
+            raise ValueError('%s: unknown face %r; use e.g. "-x", "+y".'
+                             % (caller, face))
+
+
 def box_walls(dx, lo, hi, n_layers, faces):
     """Ghost-wall layers outside the faces of the box [lo, hi].
 
@@ -59,11 +69,7 @@ def box_walls(dx, lo, hi, n_layers, faces):
     """
     lo = np.asarray(lo, float)
     n = _cells('box_walls', lo, hi, dx)
-    for face in faces:
-        if len(face) != 2 or face[0] not in '+-' or \
-                face[1] not in AXES[:len(lo)]:
-            raise ValueError('box_walls: unknown face %r; use e.g. "-x", '
-                             '"+y".' % (face,))
+    check_faces('box_walls', faces, len(lo))
     ranges = []
     for k, axis in enumerate(AXES[:len(lo)]):
         start = -n_layers if '-' + axis in faces else 0

@@ -33,6 +33,7 @@ from .fluid import (VISCOUS_ETA, BodyForce, ContinuityEquation,
                     DensityDiffusion, LaminarViscosity,
                     LaminarViscosityGhost, LinearEOS,
                     MonaghanArtificialViscosity, PressureGradient)
+from .geometry import AXES, check_faces
 from .integrator import (FluidStep, KickDriftKickIntegrator, MemberStep,
                          RigidBodyKDKIntegrator, SphereStep)
 from .materials import (Material, effective_modulus, hertz_contact_time,
@@ -99,6 +100,26 @@ class PlaneWall:
         if np.asarray(self.point, float).shape != (3,):
             raise ValueError('PlaneWall point must be a 3-vector, got %r'
                              % (self.point,))
+
+
+def box_planes(lo, hi, faces):
+    """The DEM plane walls on the named ``faces`` of the box [lo, hi], in
+    the order given, each normal pointing into the box: the contact
+    surfaces of the tank whose fluid walls
+    :func:`sph_dem.geometry.box_walls` builds with the same ``faces``
+    (e.g. ``('-y', '-x', '+x')`` for an open 2D tank)."""
+    check_faces('box_planes', faces, len(lo))
+    planes = []
+    for face in faces:
+        k = AXES.index(face[1])
+        point, normal = [0.0] * 3, [0.0] * 3
+        point[:len(lo)] = lo
+        if face[0] == '-':
+            normal[k] = 1.0
+        else:
+            point[k], normal[k] = hi[k], -1.0
+        planes.append(PlaneWall(tuple(point), tuple(normal)))
+    return planes
 
 
 def contact_substeps_for(dt, contact_step):

@@ -13,7 +13,7 @@ from sph_dem.contact import (DEMBodyForce, HertzMindlinPlaneContact,
 from sph_dem.geometry import sphere_array
 from sph_dem.materials import (Material, _restitution_of,
                                hertz_damping_coefficient)
-from sph_dem.scheme import ContactModel, PlaneWall, SPHDEMScheme
+from sph_dem.scheme import ContactModel, PlaneWall, SPHDEMScheme, box_planes
 
 from conftest import load_example
 from test_scheme import names
@@ -191,6 +191,20 @@ def test_plane_contact(evaluated):
     assert pm.fx[i] == pytest.approx(ft, rel=1e-9)
     assert pm.fx[i] == pytest.approx(-4.2571, rel=1e-4)
     assert pm.tz[i] == pytest.approx(pm.rad[i] * pm.fx[i], rel=1e-10)
+
+
+def test_box_planes_face_the_inside_of_the_box():
+    # An open 2D tank 3 m wide with a lid at 2 m, faces in the order given.
+    planes = box_planes((0.0, 0.5), (3.0, 2.0), ('-y', '-x', '+x', '+y'))
+    assert [(p.point, p.normal) for p in planes] == [
+        ((0.0, 0.5, 0.0), (0.0, 1.0, 0.0)),
+        ((0.0, 0.5, 0.0), (1.0, 0.0, 0.0)),
+        ((3.0, 0.5, 0.0), (-1.0, 0.0, 0.0)),
+        ((0.0, 2.0, 0.0), (0.0, -1.0, 0.0))]
+    back = box_planes((0, 0, 0), (1, 1, 0.4), ('+z',))[0]
+    assert (back.point, back.normal) == ((0, 0, 0.4), (0.0, 0.0, -1.0))
+    with pytest.raises(ValueError, match="box_planes: unknown face '-z'"):
+        box_planes((0, 0), (1, 1), ('-z',))
 
 
 def test_weight(evaluated):
