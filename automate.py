@@ -480,9 +480,7 @@ class ChungOoiImpact(PySPHProblem):
 
     def run(self):
         self.make_output_dir()
-        ref_dir = load_example('dem_normal_impact').refdata_dir(
-            'chung_ooi_2011')
-        refs = load_example('dem_normal_impact').REF_FILES
+        example = load_example('dem_normal_impact')
         fig, axes = plt.subplots(1, 2, figsize=(9, 3.8))
         for case in self.cases:
             if case.params['steps_per_contact'] != 50:
@@ -493,8 +491,7 @@ class ChungOoiImpact(PySPHProblem):
             hz = res['curves']['hertz_closed_form']
             for ax, name, x in zip(axes, ('force_vs_overlap', 'force_vs_time'),
                                    ('overlap_um', 'time_us')):
-                ref = np.loadtxt(os.path.join(ref_dir, refs[name]),
-                                 delimiter=',')
+                ref = example.reference_curve(name)
                 ax.plot(hz[x], hz['force_kN'], 'k-', lw=1, label='Hertz')
                 ax.plot(ref[:, 0], ref[:, 1], 'g--', label='Chung & Ooi 2011')
                 c = res['curves'][name]
@@ -559,11 +556,9 @@ class KharazObliqueImpact(PySPHProblem):
 
     def run(self):
         self.make_output_dir()
-        ex = load_example('dem_oblique_impact')
-        d = ex.refdata_dir('kharaz_2001')
+        refs = load_example('dem_oblique_impact').reference_curves()
+        exp, lethe = refs['experiment'], refs['lethe']
         fig, ax = plt.subplots(figsize=(5, 4))
-        exp = np.loadtxt(os.path.join(d, ex.REF['experiment']), delimiter=',')
-        lethe = np.loadtxt(os.path.join(d, ex.REF['lethe']), delimiter=',')
         ax.plot(exp[:, 0], exp[:, 1], 'ks', label='Kharaz et al. 2001')
         ax.plot(lethe[:, 0], lethe[:, 1], 'g--', label='Lethe-DEM')
         rows = []

@@ -42,7 +42,7 @@ from sph_dem.geometry import sphere_array  # noqa: E402
 from sph_dem.integrator import KickDriftKickIntegrator  # noqa: E402
 from sph_dem.integrator import SphereStep  # noqa: E402
 from sph_dem.materials import Material  # noqa: E402
-from sph_dem.scheme import ContactModel, PlaneWall, SPHDEMScheme  # noqa
+from sph_dem.scheme import ContactModel, SPHDEMScheme, box_planes  # noqa
 
 R, G = 5e-3, 9.81
 GLASS = Material(E=5e10, nu=0.25, rho=2500.0)
@@ -65,11 +65,9 @@ class Settling(Application):
 
     def create_scheme(self):
         _, width = lattice(self.n)
-        planes = [PlaneWall((0, 0, 0), (1, 0, 0)),
-                  PlaneWall((width, 0, 0), (-1, 0, 0)),
-                  PlaneWall((0, 0, 0), (0, 1, 0)),
-                  PlaneWall((0, 0, 0), (0, 0, 1)),
-                  PlaneWall((0, 0, width), (0, 0, -1))]
+        # The floor and the four sides of a box of side width.
+        planes = box_planes((0, 0, 0), (width, width, width),
+                            ('-x', '+x', '-y', '-z', '+z'))
         self.contact = ContactModel(
             restitution=0.5, friction=0.5, wall_restitution=0.5,
             wall_friction=0.5, wall_material=GLASS, planes=tuple(planes),

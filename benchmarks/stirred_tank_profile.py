@@ -124,11 +124,10 @@ def resumed_application(run_dir, out, openmp):
         if not a.startswith('--resume'):
             argv.append(a)
     argv += ['-d', out, '--resume'] + (['--openmp'] if openmp else [])
-    script = {'stirred_tank_mixing': ('stirred_tank_mixing',
-                                      'StirredTankMixing'),
-              'stirred_tank_3d': ('stirred_tank_3d', 'StirredTank3D')}
-    module, cls = script[info['fname']]
-    return getattr(load_example(module), cls)(fname=info['fname']), argv
+    cls = {'stirred_tank_mixing': 'StirredTankMixing',
+           'stirred_tank_3d': 'StirredTank3D'}[info['fname']]
+    return (getattr(load_example(info['fname']), cls)(fname=info['fname']),
+            argv)
 
 
 def main():

@@ -30,7 +30,8 @@ import numpy as np
 from sph_dem.analysis import BodyHistory, fluid_inside_body
 from sph_dem.app import SPHDEMApplication
 from sph_dem.geometry import (particle_array, round_body, shrunk, solid_body,
-                              still_water_tank, add_surface_layer)
+                              still_water_tank, add_surface_layer,
+                              tank_faces)
 from sph_dem.body_contact import BodyContact
 from sph_dem.materials import Material
 from sph_dem.scheme import SPHDEMScheme, box_planes
@@ -137,8 +138,7 @@ class BodyInStillWater(SPHDEMApplication):
         contact = BodyContact(
             Material(o.E, 0.3, o.ratio * RHO0),
             radius=[0.5 * SIDE] if o.shape == 'disk' else None,
-            planes=box_planes((0, 0), (WIDTH, 1.2 * DEPTH),
-                              ('-y', '-x', '+x')),
+            planes=box_planes((0, 0), (WIDTH, 1.2 * DEPTH), tank_faces(2)),
             wall_material=Material(69e9, 0.3, 2700.0), restitution=0.5,
             wall_restitution=0.5, point_radius=0.5 * dx, gap=GAP * dx)
         self.bodies = self.scheme.make_rigid_bodies(

@@ -37,7 +37,8 @@ from sph_dem.analytic import quasi_steady_sinking
 from sph_dem.app import SPHDEMApplication
 from sph_dem.body_contact import BodyContact
 from sph_dem.geometry import (particle_array, shrunk, solid_body,
-                              still_water_tank, add_surface_layer)
+                              still_water_tank, add_surface_layer,
+                              tank_faces)
 from sph_dem.materials import Material
 from sph_dem.scheme import SPHDEMScheme, box_planes
 from sph_dem.validation import (Watchdog, require_non_negative,
@@ -118,7 +119,7 @@ class CubeWaterEntry3D(SPHDEMApplication):
         add_surface_layer(cube, self.inside, xyz, dx)
         self.scheme.setup_properties([fluid, wall, cube])
         planes = box_planes((0, 0, 0), (LX, DEPTH + SIDE, LZ),
-                            ('-y', '-x', '+x', '-z', '+z'))
+                            tank_faces(3))
         contact = BodyContact(
             Material(1e8, 0.3, RHO_B), planes=planes,
             wall_material=Material(3e9, 0.35, 1200.0), restitution=0.3,

@@ -33,6 +33,13 @@ REF_FILES = {
 }
 
 
+def reference_curve(name):
+    """Chung & Ooi's 3D curve ``name`` of ``REF_FILES``: columns overlap
+    [um] or time [us], and normal force [kN]."""
+    return np.loadtxt(os.path.join(refdata_dir('chung_ooi_2011'),
+                                   REF_FILES[name]), delimiter=',')
+
+
 def sphere_mass(dim):
     """Mass of one glass sphere (3D) or unit-depth disk (2D)."""
     return GLASS.rho * (4 / 3 * np.pi * R ** 3 if dim == 3 else np.pi * R ** 2)
@@ -161,8 +168,7 @@ class NormalImpact(SPHDEMApplication):
                 (r'overlap [$\mu$m]', r'time since contact [$\mu$s]')):
             ax.plot(hz[x], hz['force_kN'], 'k-', lw=1, label='Hertz')
             if self.options.dim == 3:
-                ref = np.loadtxt(os.path.join(refdata_dir('chung_ooi_2011'),
-                                              REF_FILES[name]), delimiter=',')
+                ref = reference_curve(name)
                 ax.plot(ref[:, 0], ref[:, 1], 'g--', lw=1,
                         label='Chung & Ooi (2011)')
             ax.plot(curves[name][x], curves[name]['force_kN'], 'r.', ms=3,

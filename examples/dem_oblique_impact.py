@@ -34,6 +34,14 @@ REF = {'experiment': '04_oblique_particle_wall_different_angles_omega_vs_'
                 'incident_angle_Lethe_DEM_data.csv'}
 
 
+def reference_curves():
+    """The rebound angular velocity [rad/s] against the incidence angle
+    [deg] of Kharaz et al.'s experiment and of Lethe-DEM, by the names of
+    ``REF``."""
+    return {k: np.loadtxt(os.path.join(refdata_dir('kharaz_2001'), f),
+                          delimiter=',') for k, f in REF.items()}
+
+
 class ObliqueImpact(SPHDEMApplication):
     case = 'dem_oblique_impact'
 
@@ -110,9 +118,7 @@ class ObliqueImpact(SPHDEMApplication):
                       'angle_deg': self.angles, 'e_n': pa.v / vn0}}
         errors = {}
         if o.dim == 3:
-            refs = {k: np.loadtxt(os.path.join(refdata_dir('kharaz_2001'), f),
-                                  delimiter=',') for k, f in REF.items()}
-            for name, ref in refs.items():
+            for name, ref in reference_curves().items():
                 sim_at_ref = np.interp(ref[:, 0], self.angles, omega)
                 errors['omega_rms_rel_peak_' + name] = \
                     rms(sim_at_ref - ref[:, 1]) / ref[:, 1].max()
@@ -129,9 +135,8 @@ class ObliqueImpact(SPHDEMApplication):
         c = curves['omega_vs_angle']
         fig, ax = plt.subplots(figsize=(5, 4))
         if dim == 3:
-            d = refdata_dir('kharaz_2001')
-            exp = np.loadtxt(os.path.join(d, REF['experiment']), delimiter=',')
-            lethe = np.loadtxt(os.path.join(d, REF['lethe']), delimiter=',')
+            refs = reference_curves()
+            exp, lethe = refs['experiment'], refs['lethe']
             ax.plot(exp[:, 0], exp[:, 1], 'ks', label='Kharaz et al. (2001)')
             ax.plot(lethe[:, 0], lethe[:, 1], 'g--', label='Lethe-DEM')
         ax.plot(c['angle_deg'], c['omega_rad_s'], 'r.-',

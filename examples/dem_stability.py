@@ -18,7 +18,7 @@ from sph_dem.app import SPHDEMApplication
 from sph_dem.geometry import sphere_array
 from sph_dem.materials import (Material, effective_modulus,
                                hertz_contact_time, hertz_max_overlap)
-from sph_dem.scheme import ContactModel, PlaneWall, SPHDEMScheme
+from sph_dem.scheme import ContactModel, SPHDEMScheme, box_planes
 from sph_dem.validation import Watchdog, require_choice, require_positive
 
 R, RHO, NU = 1e-3, 2500.0, 0.25
@@ -52,8 +52,7 @@ class StabilityCase(SPHDEMApplication):
         require_choice('--target', o.target, ('sphere', 'wall'))
         require_choice('--dim', o.dim, (2, 3))
         self.material = Material(E=o.E, nu=NU, rho=RHO)
-        planes = ((PlaneWall((-WALL_X, 0, 0), (1, 0, 0)),
-                   PlaneWall((WALL_X, 0, 0), (-1, 0, 0)))
+        planes = (box_planes((-WALL_X, 0), (WALL_X, 0), ('-x', '+x'))
                   if o.target == 'wall' else ())
         self.scheme.configure(dim=o.dim, contact=ContactModel(
             restitution=RESTITUTION, friction=FRICTION,

@@ -51,7 +51,8 @@ from sph_dem.analysis import BodyHistory
 from sph_dem.app import StirredTankApplication, draw_disks
 from sph_dem.geometry import (add_surface_layer, ball, box_union,
                               lattice_box, particle_array, round_bodies,
-                              solid_body, still_water_tank, union)
+                              solid_body, still_water_tank, tank_faces,
+                              union)
 from sph_dem.mixing import mixing_series
 from sph_dem.scheme import SPHDEMScheme, box_planes
 from sph_dem.stirrers import RotatingImpeller
@@ -165,8 +166,7 @@ class StirredTank3D(StirredTankApplication):
         self.scheme.setup_properties([fluid, wall, spheres, impeller])
         self.make_stirrer(fluid, impeller, 'impeller', imp_mass, motion,
                           imp_inside, imp_xyz)
-        planes = box_planes((0, 0, 0), (LX, TANK_HEIGHT, LZ),
-                            ('-y', '-x', '+x', '-z', '+z'))
+        planes = box_planes((0, 0, 0), (LX, TANK_HEIGHT, LZ), tank_faces(3))
         self.make_particle_bodies(spheres, 'sphere_bodies', masses,
                                   np.full(len(centres), r), planes,
                                   v_max=max(o.speed, 1.0))

@@ -58,7 +58,8 @@ from sph_dem.analysis import BodyHistory
 from sph_dem.app import StirredTankApplication, draw_disks
 from sph_dem.geometry import (add_surface_layer, ball, box_union,
                               lattice_box, particle_array, round_bodies,
-                              solid_body, still_water_tank, union)
+                              solid_body, still_water_tank, tank_faces,
+                              union)
 from sph_dem.materials import Material, squeezed_row
 from sph_dem.mixing import mixing_series
 from sph_dem.scheme import SPHDEMScheme, box_planes
@@ -260,8 +261,8 @@ class StirredTankMixing(StirredTankApplication):
         self.scheme.setup_properties([fluid, wall, disks, stirrer])
         self.make_stirrer(fluid, stirrer, 'stirrer', st_mass, motion,
                           stir_inside, st_xy)
-        planes = box_planes((0, 0), (WIDTH, WALL_HEIGHT), ('-y', '-x', '+x')
-                            + (('+y',) if o.lid else ()))
+        planes = box_planes((0, 0), (WIDTH, WALL_HEIGHT),
+                            tank_faces(2, lid=o.lid))
         self.make_particle_bodies(disks, 'disk_bodies', masses, radius,
                                   planes, v_max=max(o.speed, 4.0))
         # Without a lid, splash may rise above the walls and fall back (at

@@ -32,7 +32,7 @@ from sph_dem.app import SPHDEMApplication
 from sph_dem.body_contact import BodyContact
 from sph_dem.geometry import (add_surface_layer, ball, disk_mass_properties,
                               particle_array, solid_body, still_water_tank,
-                              union)
+                              tank_faces, union)
 from sph_dem.materials import Material
 from sph_dem.scheme import SPHDEMScheme, box_planes
 from sph_dem.validation import Watchdog, require_positive
@@ -112,7 +112,7 @@ class TwoParticlesSettling(SPHDEMApplication):
         self.scheme.setup_properties([fluid, wall, disks])
         contact = BodyContact(
             Material(1e7, 0.3, o.density), radius=[0.5 * D] * 2,
-            planes=box_planes((0, 0), (WIDTH, HEIGHT), ('-y', '-x', '+x')),
+            planes=box_planes((0, 0), (WIDTH, HEIGHT), tank_faces(2)),
             wall_material=Material(1e7, 0.3, o.density), restitution=0.5,
             wall_restitution=0.5, gap=dx, v_max=U_REF)
         self.bodies = self.scheme.make_rigid_bodies(

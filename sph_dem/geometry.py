@@ -52,11 +52,22 @@ def block(dx, lo, hi):
 def check_faces(caller, faces, dim):
     """Raise a ValueError naming ``caller`` for a face of ``faces`` that is
     not one of a box in ``dim`` dimensions: '-x', '+x', '-y', ... ."""
+    valid = [side + axis for axis in AXES[:dim] for side in '-+']
+    if isinstance(faces, str):
+        raise ValueError('%s: faces must be a sequence of faces, e.g. '
+                         '(%r,), not the string %r.' % (caller, faces, faces))
     for face in faces:
-        if len(face) != 2 or face[0] not in '+-' or \
-                face[1] not in AXES[:dim]:
-            raise ValueError('%s: unknown face %r; use e.g. "-x", "+y".'
-                             % (caller, face))
+        if face not in valid:
+            raise ValueError('%s: %r is not a face of a %dD box; use %s.'
+                             % (caller, face, dim, ', '.join(valid)))
+
+
+def tank_faces(dim, lid=False):
+    """The walled faces of a tank, y up: the floor, the x sides, the z sides
+    in 3D, and with ``lid`` the top, in that order (the order
+    :func:`sph_dem.scheme.box_planes` gives its planes in)."""
+    return ('-y', '-x', '+x') + (('-z', '+z') if dim == 3 else ()) + \
+        (('+y',) if lid else ())
 
 
 def box_walls(dx, lo, hi, n_layers, faces):
@@ -352,10 +363,9 @@ def still_water_tank(dx, width, depth, tank_height, hdx, layers, rho0, c0,
     fluid = particle_array('fluid', xy, dx, rho0 * (1.0 + p / K), hdx)
     fluid.add_property('p')
     fluid.p[:] = p
-    faces = ('-x', '+x', '-y') + (('+y',) if closed else ()) + \
-        (('-z', '+z') if dim == 3 else ())
-    wall = particle_array('wall', box_walls(dx, lo, top, layers, faces), dx,
-                          rho0, hdx)
+    wall = particle_array('wall', box_walls(dx, lo, top, layers,
+                                            tank_faces(dim, closed)),
+                          dx, rho0, hdx)
     return fluid, wall
 
 

@@ -103,11 +103,16 @@ class PlaneWall:
 
 
 def box_planes(lo, hi, faces):
-    """The DEM plane walls on the named ``faces`` of the box [lo, hi], in
-    the order given, each normal pointing into the box: the contact
-    surfaces of the tank whose fluid walls
-    :func:`sph_dem.geometry.box_walls` builds with the same ``faces``
-    (e.g. ``('-y', '-x', '+x')`` for an open 2D tank)."""
+    """The DEM plane walls on the named ``faces`` of the box [lo, hi], each
+    normal pointing into the box: the contact surfaces of the tank whose
+    fluid walls :func:`sph_dem.geometry.box_walls` builds with the same
+    ``faces`` (e.g. :func:`sph_dem.geometry.tank_faces`). The planes come
+    in the order of ``faces``, which is the order the contact forces on a
+    particle are summed in."""
+    if len(hi) != len(lo):
+        raise ValueError('box_planes: lo has %d coordinates and hi %d; give '
+                         'both in 2D (x, y) or both in 3D (x, y, z).'
+                         % (len(lo), len(hi)))
     check_faces('box_planes', faces, len(lo))
     planes = []
     for face in faces:

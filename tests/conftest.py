@@ -2,9 +2,10 @@ import os
 
 import pytest
 
-from sph_dem.app import load_example
-
+# Before anything loads OpenMP, which reads it once.
 os.environ.setdefault('OMP_WAIT_POLICY', 'PASSIVE')
+
+from sph_dem.app import load_example  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 

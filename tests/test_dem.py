@@ -10,7 +10,7 @@ from pysph.tools.sph_evaluator import SPHEvaluator
 from sph_dem.contact import (DEMBodyForce, HertzMindlinPlaneContact,
                              HertzMindlinSphereContact, HertzPlaneContact,
                              HertzSphereContact)
-from sph_dem.geometry import sphere_array
+from sph_dem.geometry import sphere_array, tank_faces
 from sph_dem.materials import (Material, _restitution_of,
                                hertz_damping_coefficient)
 from sph_dem.scheme import ContactModel, PlaneWall, SPHDEMScheme, box_planes
@@ -203,8 +203,13 @@ def test_box_planes_face_the_inside_of_the_box():
         ((0.0, 2.0, 0.0), (0.0, -1.0, 0.0))]
     back = box_planes((0, 0, 0), (1, 1, 0.4), ('+z',))[0]
     assert (back.point, back.normal) == ((0, 0, 0.4), (0.0, 0.0, -1.0))
-    with pytest.raises(ValueError, match="box_planes: unknown face '-z'"):
+    with pytest.raises(ValueError, match="box_planes: '-z' is not a face "
+                       "of a 2D box"):
         box_planes((0, 0), (1, 1), ('-z',))
+    with pytest.raises(ValueError, match='lo has 3 coordinates and hi 2'):
+        box_planes((0, 0, 0), (1, 1), ('+z',))
+    assert tank_faces(2, lid=True) == ('-y', '-x', '+x', '+y')
+    assert tank_faces(3) == ('-y', '-x', '+x', '-z', '+z')
 
 
 def test_weight(evaluated):

@@ -44,8 +44,11 @@ def test_block_and_walls_tile_space():
                         ('-x', '+x', '-y', '+y', '-z'))
     assert walls3d[0].size == 11 * 11 * 8 - 5 * 5 * 5
     for face in ('-xy', '-', '+z'):     # '+z' in 2D
-        with pytest.raises(ValueError, match='unknown face'):
+        with pytest.raises(ValueError, match='is not a face of a 2D box; '
+                           'use -x, \\+x, -y, \\+y'):
             box_walls(dx, (0.0, 0.0), (1.0, 0.8), 3, (face,))
+    with pytest.raises(ValueError, match="not the string '-y'"):
+        box_walls(dx, (0.0, 0.0), (1.0, 0.8), 3, '-y')
 
 
 @pytest.mark.parametrize('example, cls, args, word', [
@@ -68,13 +71,13 @@ def test_bad_input_is_a_clear_value_error(run_example, example, cls, args,
         run_example(example, cls, *args)
 
 
-@pytest.mark.slow
 def test_an_example_that_is_not_there_is_named():
     with pytest.raises(FileNotFoundError, match="no example 'poiseuile'"):
         load_example('poiseuile')
     assert load_example('poiseuille').__name__ == 'poiseuille'
 
 
+@pytest.mark.slow
 def test_poiseuille_short_run_matches_series(run_example):
     app = run_example('poiseuille', 'Poiseuille', '--dx', '0.05', '--tf', '5')
     res = read_results(app.output_dir)
