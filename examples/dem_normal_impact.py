@@ -17,7 +17,7 @@ from scipy.integrate import solve_ivp
 
 from sph_dem.analysis import refdata_dir
 from sph_dem.app import SPHDEMApplication
-from sph_dem.geometry import sphere_array
+from sph_dem.geometry import ball_volume, sphere_array
 from sph_dem.materials import (Material, effective_modulus,
                                hertz_contact_time, hertz_max_overlap)
 from sph_dem.scheme import ContactModel, SPHDEMScheme
@@ -42,7 +42,7 @@ def reference_curve(name):
 
 def sphere_mass(dim):
     """Mass of one glass sphere (3D) or unit-depth disk (2D)."""
-    return GLASS.rho * (4 / 3 * np.pi * R ** 3 if dim == 3 else np.pi * R ** 2)
+    return GLASS.rho * ball_volume(R, dim)
 
 
 def hertz_impact(E_star, R_star, m_star, v, n=400):

@@ -17,7 +17,7 @@ import numpy as np
 
 from sph_dem.analysis import load_output, output_files, refdata_dir, rms
 from sph_dem.app import SPHDEMApplication
-from sph_dem.geometry import sphere_array
+from sph_dem.geometry import ball_volume, sphere_array
 from sph_dem.materials import (Material, effective_modulus,
                                hertz_contact_time)
 from sph_dem.scheme import ContactModel, PlaneWall, SPHDEMScheme
@@ -76,7 +76,7 @@ class ObliqueImpact(SPHDEMApplication):
 
     def configure_scheme(self):
         o = self.options
-        m = sphere_volume(o.dim) * ALUMINA.rho
+        m = ball_volume(R, o.dim) * ALUMINA.rho
         vn_min = o.speed * np.cos(np.radians(self.angles.max()))
         tc = hertz_contact_time(effective_modulus(ALUMINA, WALL), R, m,
                                 vn_min)
@@ -148,10 +148,6 @@ class ObliqueImpact(SPHDEMApplication):
         fig.savefig(os.path.join(self.output_dir, 'oblique_impact.png'),
                     dpi=150)
         plt.close(fig)
-
-
-def sphere_volume(dim):
-    return 4 / 3 * np.pi * R ** 3 if dim == 3 else np.pi * R ** 2
 
 
 if __name__ == '__main__':

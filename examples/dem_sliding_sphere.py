@@ -19,7 +19,7 @@ import os
 import numpy as np
 
 from sph_dem.app import SPHDEMApplication
-from sph_dem.geometry import sphere_array
+from sph_dem.geometry import ball_volume, sphere_array
 from sph_dem.materials import Material, effective_modulus
 from sph_dem.scheme import ContactModel, PlaneWall, SPHDEMScheme
 from sph_dem.validation import Watchdog, require_choice, require_positive
@@ -69,7 +69,7 @@ class SlidingSphere(SPHDEMApplication):
 
     def create_particles(self):
         o = self.options
-        m = BALL.rho * (4 / 3 * np.pi * R ** 3 if o.dim == 3 else np.pi * R ** 2)
+        m = BALL.rho * ball_volume(R, o.dim)
         e_star = effective_modulus(BALL, FLOOR)
         resting = (m * G / (4 / 3 * e_star * np.sqrt(R))) ** (2 / 3)
         centre = [np.array([0.0, -0.5]), np.full(2, R - resting)]

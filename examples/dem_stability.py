@@ -15,7 +15,7 @@ allows overlaps above 1 % of R for soft, fast impacts; the table says which).
 import numpy as np
 
 from sph_dem.app import SPHDEMApplication
-from sph_dem.geometry import sphere_array
+from sph_dem.geometry import ball_volume, sphere_array
 from sph_dem.materials import (Material, effective_modulus,
                                hertz_contact_time, hertz_max_overlap)
 from sph_dem.scheme import ContactModel, SPHDEMScheme, box_planes
@@ -67,13 +67,11 @@ class StabilityCase(SPHDEMApplication):
     def _pair(self):
         """Radii, masses, reduced mass and radius of the pair."""
         o = self.options
-        vol = (lambda r: 4 / 3 * np.pi * r ** 3) if o.dim == 3 else \
-            (lambda r: np.pi * r ** 2)
         if o.target == 'wall':
-            m = RHO * vol(R)
+            m = RHO * ball_volume(R, o.dim)
             return [R, R], [m, m], m, R
         radii = [R, o.radius_ratio * R]
-        m = [RHO * vol(r) for r in radii]
+        m = [RHO * ball_volume(r, o.dim) for r in radii]
         return radii, m, m[0] * m[1] / sum(m), R * radii[1] / sum(radii)
 
     def configure_scheme(self):

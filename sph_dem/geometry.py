@@ -94,6 +94,13 @@ def box_walls(dx, lo, hi, n_layers, faces):
     return [lo[k] + (idx[k][outside] + 0.5) * dx for k in range(len(lo))]
 
 
+def ball_volume(radius, dim):
+    """The volume of a sphere of ``radius`` (3D), or in 2D the area of a
+    disk, a unit-depth volume."""
+    return 4.0 / 3.0 * np.pi * radius ** 3 if dim == 3 else \
+        np.pi * radius ** 2
+
+
 def particle_array(name, coords, dx, rho, hdx, **props):
     """A PySPH particle array of equal-volume particles.
 
@@ -126,7 +133,7 @@ def sphere_array(name, centres, radius, material, dim, **props):
                          'and [x, y, z] in 3D.' % (len(centres), dim))
     n = np.asarray(centres[0]).size
     rad = np.broadcast_to(np.asarray(radius, float), (n,)).copy()
-    volume = 4.0 / 3.0 * np.pi * rad ** 3 if dim == 3 else np.pi * rad ** 2
+    volume = ball_volume(rad, dim)
     xyz = dict(zip(AXES, [np.asarray(c, float) for c in centres]))
     pa = get_particle_array(name=name, m=material.rho * volume,
                             rho=np.full(n, float(material.rho)), h=rad,
@@ -277,8 +284,7 @@ def round_body(centre, radius, dx, layers, rho, origin=None):
     from .rigid_body import MassProperties
     centre = np.asarray(centre, float)
     dim = centre.size
-    exact = np.pi * radius ** 2 if dim == 2 else 4.0 / 3.0 * np.pi * \
-        radius ** 3
+    exact = ball_volume(radius, dim)
 
     def inside(*x):
         # Lattice points on the surface itself are left out, all of them:
@@ -309,11 +315,10 @@ def disk_mass_properties(centre, radius, rho, dim):
     compared (water entry); a body buoyed by the fluid's pressure needs the
     mass of its lattice fill instead (:func:`round_body`)."""
     from .rigid_body import MassProperties
+    mass = rho * ball_volume(radius, dim)
     if dim == 2:
-        mass = rho * np.pi * radius ** 2
         inertia = mass * radius ** 2 * np.diag([0.25, 0.25, 0.5])
     else:
-        mass = rho * 4.0 / 3.0 * np.pi * radius ** 3
         inertia = 0.4 * mass * radius ** 2 * np.eye(3)
     c = np.zeros(3)
     c[:dim] = centre[:dim]

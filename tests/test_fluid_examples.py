@@ -8,7 +8,7 @@ import pytest
 
 from sph_dem.analysis import read_results
 from sph_dem.analytic import poiseuille_series
-from sph_dem.geometry import block, box_walls
+from sph_dem.geometry import ball_volume, block, box_walls
 
 from conftest import load_example
 
@@ -69,6 +69,13 @@ def test_bad_input_is_a_clear_value_error(run_example, example, cls, args,
                                           word):
     with pytest.raises(ValueError, match=word):
         run_example(example, cls, *args)
+
+
+def test_ball_volume_is_the_disk_area_in_2d():
+    assert ball_volume(0.5, 2) == pytest.approx(np.pi / 4, rel=1e-15)
+    assert ball_volume(0.5, 3) == pytest.approx(np.pi / 6, rel=1e-15)
+    np.testing.assert_allclose(ball_volume(np.array([1.0, 2.0]), 3),
+                               [4.18879020479, 33.5103216383], rtol=1e-11)
 
 
 def test_an_example_that_is_not_there_is_named():
