@@ -1,4 +1,5 @@
 import os
+import sys
 
 import pytest
 
@@ -31,6 +32,14 @@ def example_scene(app, argv):
     app._parse_command_line(force=True)
     app._process_command_line()
     return {pa.name: pa for pa in app.create_particles()}
+
+
+@pytest.fixture
+def automate():
+    """The checkout's automate.py, imported as a module."""
+    sys.path.insert(0, ROOT)
+    import automate
+    return automate
 
 
 @pytest.fixture

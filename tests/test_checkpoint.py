@@ -190,15 +190,10 @@ def test_resume_without_a_checkpoint_is_a_clear_error(run_example):
                     '--tf', '0.01')
 
 
-def test_automate_resumes_a_stopped_case_only(tmp_path):
+def test_automate_resumes_a_stopped_case_only(tmp_path, automate):
     """``python automate.py`` continues a study case that stopped with a
     checkpoint and no results (``--resume``), and starts the others, or one
     that stopped on a check (it has results.json), afresh."""
-    import sys
-
-    from conftest import ROOT
-    sys.path.insert(0, ROOT)
-    import automate
     study = tmp_path / 'stirred_tank_study'
     for name, files in (('paddle_rho_1050_v1', ['checkpoint.pkl']),
                         ('paddle_rho_1050_v3', ['checkpoint.pkl',
@@ -267,7 +262,8 @@ def test_a_running_case_holds_its_output_directory(tmp_path):
     assert live_run(out) is None
 
 
-def test_automate_leaves_running_cases_and_repeated_stops_alone(tmp_path):
+def test_automate_leaves_running_cases_and_repeated_stops_alone(tmp_path,
+                                                                 automate):
     """automan's task of a case counts as done while the case runs in
     another process, when it stopped on a check with the case's options and
     the code of now or code since the case's last model change (stopped
@@ -275,11 +271,6 @@ def test_automate_leaves_running_cases_and_repeated_stops_alone(tmp_path):
     though its post-processing failed, and when it has no results here but
     a committed record made with its options and model."""
     import json
-    import sys
-
-    from conftest import ROOT
-    sys.path.insert(0, ROOT)
-    import automate
 
     from sph_dem.analysis import git_version
     out = tmp_path / 'case'
@@ -357,14 +348,9 @@ def test_automate_leaves_running_cases_and_repeated_stops_alone(tmp_path):
     assert task._is_done()
 
 
-def test_tables_say_where_an_unfinished_case_stands(tmp_path):
+def test_tables_say_where_an_unfinished_case_stands(tmp_path, automate):
     """A case without results reads 'not run', or 'stopped' or 'running'
     with the time of its last checkpoint."""
-    import sys
-
-    from conftest import ROOT
-    sys.path.insert(0, ROOT)
-    import automate
     assert automate.not_run(str(tmp_path)) == 'not run'
     with open(tmp_path / 'checkpoint.pkl', 'wb') as f:
         pickle.dump({'solver': {'t': 1.925}}, f)

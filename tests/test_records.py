@@ -4,16 +4,14 @@ outputs are gone (another session, another machine)."""
 
 import json
 import os
-import sys
 
 import pytest
 
 from conftest import ROOT
 
 
-def test_completed_case_is_recorded_and_read_back(tmp_path, monkeypatch):
-    sys.path.insert(0, ROOT)
-    import automate
+def test_completed_case_is_recorded_and_read_back(tmp_path, monkeypatch,
+                                                  automate):
     monkeypatch.setattr(automate, 'RECORD_DIR', str(tmp_path / 'records'))
     case_dir = tmp_path / 'study' / 'paddle_rho_1050_v1'
     case_dir.mkdir(parents=True)
@@ -46,11 +44,10 @@ def test_completed_case_is_recorded_and_read_back(tmp_path, monkeypatch):
 
 
 def test_results_with_other_options_are_neither_kept_nor_used(tmp_path,
-                                                              monkeypatch):
+                                                              monkeypatch,
+                                                              automate):
     """The study's design changed (here: a lid added): a run or a record
     made with the old options does not count for the case."""
-    sys.path.insert(0, ROOT)
-    import automate
     monkeypatch.setattr(automate, 'RECORD_DIR', str(tmp_path / 'records'))
     opts = dict(stirrer='paddle', speed=3, lid=None)
     old = {'status': 'completed', 'curves': {},
@@ -74,13 +71,11 @@ def test_results_with_other_options_are_neither_kept_nor_used(tmp_path,
         (new, 'run')
 
 
-def test_an_option_left_out_counts_as_what_the_scheme_ran_with():
+def test_an_option_left_out_counts_as_what_the_scheme_ran_with(automate):
     """A run without ``--body-guard`` ran the proximity form (its results'
     ``scheme``, or, where they name none, ``UNNAMED_SETTINGS``): it counts
     for a case that names the proximity form or leaves it out, not for one
     that names the surface form."""
-    sys.path.insert(0, ROOT)
-    import automate
     res = {'parameters': {'speed': 5.0, 'c0': 100.0, 'body_guard': None},
            'scheme': {'body_guard': 'proximity', 'c0': 100.0}}
     assert automate.same_options(res, dict(speed=5, c0=100))
@@ -102,13 +97,12 @@ def test_an_option_left_out_counts_as_what_the_scheme_ran_with():
 
 
 def test_results_of_code_before_a_model_change_are_not_used(tmp_path,
-                                                           monkeypatch):
+                                                           monkeypatch,
+                                                           automate):
     """A run made by a commit that lacks ``since`` (the model changed after
     it) does not count; one made by ``since`` itself, or with unknown code,
     is judged by that."""
     import subprocess
-    sys.path.insert(0, ROOT)
-    import automate
     monkeypatch.setattr(automate, 'RECORD_DIR', str(tmp_path / 'records'))
     monkeypatch.chdir(tmp_path)     # automate finds its own checkout
     head = subprocess.run(['git', 'rev-parse', 'HEAD'], cwd=ROOT,
@@ -131,19 +125,15 @@ def test_results_of_code_before_a_model_change_are_not_used(tmp_path,
     assert source(None) == 'outdated run'
 
 
-def test_a_checkout_without_the_model_change_commit_says_so():
+def test_a_checkout_without_the_model_change_commit_says_so(automate):
     """A shallow clone lacks the commits the records are checked against:
     it stops with the fix rather than treating every record as outdated
     (which would run every case again)."""
-    sys.path.insert(0, ROOT)
-    import automate
     with pytest.raises(RuntimeError, match='git fetch --unshallow'):
         automate.made_since('unknown', 'f' * 40)
 
 
-def test_stopped_case_is_not_recorded(tmp_path, monkeypatch):
-    sys.path.insert(0, ROOT)
-    import automate
+def test_stopped_case_is_not_recorded(tmp_path, monkeypatch, automate):
     monkeypatch.setattr(automate, 'RECORD_DIR', str(tmp_path / 'records'))
     (tmp_path / 'results.json').write_text(json.dumps(
         {'status': 'unstable', 'curves': {}}))
@@ -174,14 +164,12 @@ def test_results_name_the_code_that_made_them(tmp_path):
 
 
 def test_impeller_records_from_before_the_raised_shaft_are_not_used(
-        tmp_path, monkeypatch):
+        tmp_path, monkeypatch, automate):
     """The study's impeller cases take results only from code with the
     shaft at 6 D (``impeller_since``, ab0f119), the paddle cases from the
     older ``since``: a record made by 2e59f8a (shaft at 5 D, after
     ``since``) is outdated for the impeller and counts for the paddle, and
     one made by ab0f119 counts for both."""
-    sys.path.insert(0, ROOT)
-    import automate
     monkeypatch.setattr(automate, 'RECORD_DIR', str(tmp_path / 'records'))
 
     class Case:     # a case that has not run here: its record is read
@@ -241,12 +229,11 @@ def synthetic_paddle_run(path, n, guard=None):
 
 
 def test_resolution_study_finds_the_order_of_synthetic_runs(tmp_path,
-                                                            monkeypatch):
+                                                            monkeypatch,
+                                                            automate):
     """``StirredTankResolution`` from made-up runs (synthetic_paddle_run):
     order 2 and limit 1 m for the heights, order 1 and limit 1000 W/m for
     the power."""
-    sys.path.insert(0, ROOT)
-    import automate
     monkeypatch.setattr(automate, 'RECORD_DIR', str(tmp_path / 'records'))
     problem = automate.StirredTankResolution(str(tmp_path / 'outputs'),
                                              str(tmp_path / 'figures'))
@@ -267,13 +254,12 @@ def test_resolution_study_finds_the_order_of_synthetic_runs(tmp_path,
 
 
 def test_safeguard_comparison_reads_the_study_run_and_its_own(tmp_path,
-                                                             monkeypatch):
+                                                             monkeypatch,
+                                                             automate):
     """``StirredTankSafeguard`` puts the resolution study's D/dx = 5 run
     (proximity) beside its own surface run, and leaves out a surface run
     made without ``--body-guard surface`` or at another resolution."""
     import os
-    sys.path.insert(0, ROOT)
-    import automate
     monkeypatch.setattr(automate, 'RECORD_DIR', str(tmp_path / 'records'))
     problem = automate.StirredTankSafeguard(str(tmp_path / 'outputs'),
                                             str(tmp_path / 'figures'))
@@ -363,14 +349,12 @@ def synthetic_study_run(path, lacey, speed=3, density=1050, guard=None,
 
 
 def test_safeguard_whole_run_sets_study_cases_beside_the_proximity_form(
-        tmp_path, monkeypatch):
+        tmp_path, monkeypatch, automate):
     """``StirredTankSafeguard``'s whole-run table: each study case at 1 and
     3 m/s and ``paddle_rho_2500_v5``, run with the proximity form (this
     problem's runs), beside the study's run (the surface form), each with
     its last-quarter Lacey index, spread and standard error, and the pair's
     difference; a run of the wrong form in either place is left out."""
-    sys.path.insert(0, ROOT)
-    import automate
     monkeypatch.setattr(automate, 'RECORD_DIR', str(tmp_path / 'records'))
     problem = automate.StirredTankSafeguard(str(tmp_path / 'outputs'),
                                             str(tmp_path / 'figures'))
@@ -439,14 +423,12 @@ def test_safeguard_whole_run_sets_study_cases_beside_the_proximity_form(
 
 
 def test_safeguard_control_sets_the_study_run_beside_a_run_of_its_own_form(
-        tmp_path, monkeypatch):
+        tmp_path, monkeypatch, automate):
     """The control of ``StirredTankSafeguard``: the study's
     ``paddle_rho_1050_v3`` run again with the surface form and 44 outputs
     instead of 40, beside the study's run with the pair's difference; a
     run with the study's 40 outputs does not count as the control, and the
     control is not a proximity point."""
-    sys.path.insert(0, ROOT)
-    import automate
     monkeypatch.setattr(automate, 'RECORD_DIR', str(tmp_path / 'records'))
     problem = automate.StirredTankSafeguard(str(tmp_path / 'outputs'),
                                             str(tmp_path / 'figures'))
@@ -482,12 +464,10 @@ def test_safeguard_control_sets_the_study_run_beside_a_run_of_its_own_form(
 
 
 def test_study_summary_reads_surface_runs_and_leaves_out_proximity_ones(
-        tmp_path, monkeypatch):
+        tmp_path, monkeypatch, automate):
     """``StirredTankStudy``'s table and summary figure: a completed run
     with the surface form is a row with its last-quarter Lacey index; one
     made without ``--body-guard`` (the proximity form) is outdated."""
-    sys.path.insert(0, ROOT)
-    import automate
     monkeypatch.setattr(automate, 'RECORD_DIR', str(tmp_path / 'records'))
     study = automate.StirredTankStudy(str(tmp_path / 'outputs'),
                                       str(tmp_path / 'figures'))
@@ -507,14 +487,12 @@ def test_study_summary_reads_surface_runs_and_leaves_out_proximity_ones(
             'lacey_vs_speed.png').exists()
 
 
-def test_study_population_sizes_are_the_examples(tmp_path):
+def test_study_population_sizes_are_the_examples(tmp_path, automate):
     """``StirredTankStudy.population_sizes``, from which its summary figure
     draws the random-relabelling references, are the disks of the example's
     lower and upper blocks in every case of the study."""
     import numpy as np
     from conftest import load_example
-    sys.path.insert(0, ROOT)
-    import automate
     module = load_example('stirred_tank_mixing')
     study = automate.StirredTankStudy(str(tmp_path), str(tmp_path / 'fig'))
     for name, opts in study._runs():
@@ -528,13 +506,11 @@ def test_study_population_sizes_are_the_examples(tmp_path):
         assert tuple(np.bincount(pop)) == study.population_sizes, name
 
 
-def test_study_runs_the_5_m_s_cases_on_both_cores(tmp_path):
+def test_study_runs_the_5_m_s_cases_on_both_cores(tmp_path, automate):
     """``StirredTankStudy``: a 5 m/s case runs with ``--openmp`` on two
     threads of two cores, a slower case on one thread of one core; the
     threads are not among the options its results must match, so a record
     made on one thread still counts."""
-    sys.path.insert(0, ROOT)
-    import automate
     study = automate.StirredTankStudy(str(tmp_path), str(tmp_path / 'fig'))
     study.setup()
     speeds = dict((name, opts['speed']) for name, opts in study._runs())
