@@ -206,10 +206,7 @@ class CubeWaterEntry3D(SPHDEMApplication):
                 'density_and_lag': two(('rho_b', 'lag'), (1800.0, 0.02))}
 
     def _plot(self, t, y, y_model):
-        import matplotlib
-        matplotlib.use('Agg')
-        import matplotlib.pyplot as plt
-        fig, ax = plt.subplots(figsize=(5, 4))
+        fig, ax = self.new_figure(figsize=(5, 4))
         for name, style in zip(REFS, ('ko', 'bs')):
             ax.plot(*reference(name), style, ms=4, mfc='none', label=name)
         ax.plot(t, y, 'r-', label='sph_dem, side/dx = %d'
@@ -219,9 +216,7 @@ class CubeWaterEntry3D(SPHDEMApplication):
         ax.set_xlabel('t [s]')
         ax.set_ylabel('height of the cube centre [m]')
         ax.legend(fontsize=8)
-        fig.tight_layout()
-        fig.savefig(os.path.join(self.output_dir, 'height.png'), dpi=150)
-        plt.close(fig)
+        self.save_figure(fig, 'height.png')
 
 
 if __name__ == '__main__':

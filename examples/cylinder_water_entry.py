@@ -208,11 +208,8 @@ class CylinderWaterEntry(SPHDEMApplication):
         return out
 
     def _plot(self, tau, depth):
-        import matplotlib
-        matplotlib.use('Agg')
-        import matplotlib.pyplot as plt
         o = self.options
-        fig, ax = plt.subplots(figsize=(5, 4))
+        fig, ax = self.new_figure(figsize=(5, 4))
         x, y = reference('experimental', o.density)
         bad = beyond_free_fall(x, y)
         ax.plot(x[~bad], y[~bad], 'ko', label='Greenhow & Lin (1983)')
@@ -228,10 +225,7 @@ class CylinderWaterEntry(SPHDEMApplication):
         ax.set_ylabel('penetration / D')
         ax.set_title(r'$\rho_b$ = %d kg/m$^3$' % o.density)
         ax.legend(fontsize=8)
-        fig.tight_layout()
-        fig.savefig(os.path.join(self.output_dir, 'penetration.png'),
-                    dpi=150)
-        plt.close(fig)
+        self.save_figure(fig, 'penetration.png')
 
 
 if __name__ == '__main__':

@@ -14,8 +14,6 @@ below 1 % of sqrt(g R) at the end).
     python examples/dem_bed.py [--dim 2] [--n 500] [--tf 0.6]
 """
 
-import os
-
 import numpy as np
 from scipy.spatial import cKDTree
 
@@ -132,10 +130,7 @@ class Bed(SPHDEMApplication):
         return out
 
     def _plot(self, h):
-        import matplotlib
-        matplotlib.use('Agg')
-        import matplotlib.pyplot as plt
-        fig, ax = plt.subplots(figsize=(5, 4))
+        fig, ax = self.new_figure(figsize=(5, 4))
         ax.semilogy(h['t'], h['max_speed'] / np.sqrt(G * R), 'b-',
                     label=r'max speed / $\sqrt{gR}$')
         ax.semilogy(h['t'], np.maximum(h['overlap_pair'], 1e-12) / R, 'r-',
@@ -145,9 +140,7 @@ class Bed(SPHDEMApplication):
         ax.axhline(0.01, color='k', ls='--', lw=1)
         ax.set_xlabel('t [s]')
         ax.legend(fontsize=8)
-        fig.tight_layout()
-        fig.savefig(os.path.join(self.output_dir, 'bed.png'), dpi=150)
-        plt.close(fig)
+        self.save_figure(fig, 'bed.png')
 
 
 if __name__ == '__main__':

@@ -157,10 +157,7 @@ class NormalImpact(SPHDEMApplication):
         return path
 
     def _plot(self, curves):
-        import matplotlib
-        matplotlib.use('Agg')
-        import matplotlib.pyplot as plt
-        fig, axes = plt.subplots(1, 2, figsize=(9, 3.8))
+        fig, axes = self.new_figure(1, 2, figsize=(9, 3.8))
         hz = curves['hertz_closed_form']
         for ax, name, x, label in zip(
                 axes, ('force_vs_overlap', 'force_vs_time'),
@@ -176,10 +173,7 @@ class NormalImpact(SPHDEMApplication):
             ax.set_xlabel(label)
             ax.set_ylabel('normal force [kN]')
             ax.legend(fontsize=8)
-        fig.tight_layout()
-        fig.savefig(os.path.join(self.output_dir, 'normal_impact.png'),
-                    dpi=150)
-        plt.close(fig)
+        self.save_figure(fig, 'normal_impact.png')
 
 
 def _crossing(t, d, i):

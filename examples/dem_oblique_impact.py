@@ -129,11 +129,8 @@ class ObliqueImpact(SPHDEMApplication):
         return path
 
     def _plot(self, curves, dim):
-        import matplotlib
-        matplotlib.use('Agg')
-        import matplotlib.pyplot as plt
         c = curves['omega_vs_angle']
-        fig, ax = plt.subplots(figsize=(5, 4))
+        fig, ax = self.new_figure(figsize=(5, 4))
         if dim == 3:
             refs = reference_curves()
             exp, lethe = refs['experiment'], refs['lethe']
@@ -144,10 +141,7 @@ class ObliqueImpact(SPHDEMApplication):
         ax.set_xlabel('incidence angle [deg]')
         ax.set_ylabel('rebound angular velocity [rad/s]')
         ax.legend(fontsize=8)
-        fig.tight_layout()
-        fig.savefig(os.path.join(self.output_dir, 'oblique_impact.png'),
-                    dpi=150)
-        plt.close(fig)
+        self.save_figure(fig, 'oblique_impact.png')
 
 
 if __name__ == '__main__':

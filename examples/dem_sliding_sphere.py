@@ -14,8 +14,6 @@ the friction torque: the contact point lies at -R n from the centre.
     python examples/dem_sliding_sphere.py [--dim 2] [--mu 0.3] [--v0 1]
 """
 
-import os
-
 import numpy as np
 
 from sph_dem.app import SPHDEMApplication
@@ -118,10 +116,7 @@ class SlidingSphere(SPHDEMApplication):
         return out
 
     def _plot(self, h, v_th, w_th):
-        import matplotlib
-        matplotlib.use('Agg')
-        import matplotlib.pyplot as plt
-        fig, ax = plt.subplots(figsize=(5, 4))
+        fig, ax = self.new_figure(figsize=(5, 4))
         ax.plot(h['t'], h['u'], 'r-', label='centre speed, DEM')
         ax.plot(h['t'], v_th, 'k--', label='rigid-body theory')
         ax.plot(h['t'], -h['wz'] * R, 'b-', label=r'$-\omega_z R$, DEM')
@@ -129,10 +124,7 @@ class SlidingSphere(SPHDEMApplication):
         ax.set_xlabel('t [s]')
         ax.set_ylabel('speed [m/s]')
         ax.legend(fontsize=8)
-        fig.tight_layout()
-        fig.savefig(os.path.join(self.output_dir, 'sliding_sphere.png'),
-                    dpi=150)
-        plt.close(fig)
+        self.save_figure(fig, 'sliding_sphere.png')
 
 
 if __name__ == '__main__':

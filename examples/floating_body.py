@@ -21,8 +21,6 @@ does not compare with it.
     python examples/floating_body.py --b-dx 20 --tf 4
 """
 
-import os
-
 import numpy as np
 
 from sph_dem.analysis import BodyHistory, load_output, output_files
@@ -140,19 +138,14 @@ class FloatingBody(SPHDEMApplication):
         return out
 
     def _plot(self, t, draft, archimedes):
-        import matplotlib
-        matplotlib.use('Agg')
-        import matplotlib.pyplot as plt
-        fig, ax = plt.subplots(figsize=(5, 3.5))
+        fig, ax = self.new_figure(figsize=(5, 3.5))
         ax.plot(t, draft, 'r.-', label='sph_dem, B/dx = %g' %
                 self.options.b_dx)
         ax.axhline(archimedes, color='k', ls='--', label='Archimedes')
         ax.set_xlabel('t [s]')
         ax.set_ylabel('draft [m]')
         ax.legend(fontsize=8)
-        fig.tight_layout()
-        fig.savefig(os.path.join(self.output_dir, 'draft.png'), dpi=150)
-        plt.close(fig)
+        self.save_figure(fig, 'draft.png')
 
 
 if __name__ == '__main__':

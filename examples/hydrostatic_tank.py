@@ -138,11 +138,8 @@ class HydrostaticTank(SPHDEMApplication):
         return path
 
     def _plot(self, curves, H):
-        import matplotlib
-        matplotlib.use('Agg')
-        import matplotlib.pyplot as plt
         c, h = curves['pressure_vs_y'], curves['history']
-        fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(9, 3.8))
+        fig, (ax1, ax2) = self.new_figure(1, 2, figsize=(9, 3.8))
         ax1.plot(c['p_sph'] / (RHO0 * G * H), c['y'], '.', ms=2,
                  label='SPH (fluid particles)')
         ax1.plot(c['p_exact'] / (RHO0 * G * H), c['y'], 'k-', lw=1,
@@ -155,9 +152,7 @@ class HydrostaticTank(SPHDEMApplication):
         ax2.axhline(5e-3, color='r', ls='--', lw=1, label='0.5 % bound')
         ax2.set_xlabel('t [s]')
         ax2.legend(fontsize=8)
-        fig.tight_layout()
-        fig.savefig(self.output_dir + '/hydrostatic.png', dpi=150)
-        plt.close(fig)
+        self.save_figure(fig, 'hydrostatic.png')
 
 
 if __name__ == '__main__':

@@ -110,10 +110,7 @@ class Poiseuille(SPHDEMApplication):
         return path
 
     def _plot(self, curves, u_max):
-        import matplotlib
-        matplotlib.use('Agg')
-        import matplotlib.pyplot as plt
-        fig, ax = plt.subplots(figsize=(5, 4))
+        fig, ax = self.new_figure(figsize=(5, 4))
         for i, (name, c) in enumerate(sorted(curves.items())):
             ax.plot(np.asarray(c['u_series_ref']) / u_max, c['y_ref'], 'k-',
                     lw=1, label='series (Morris 1997)' if i == 0 else None)
@@ -123,9 +120,7 @@ class Poiseuille(SPHDEMApplication):
         ax.set_xlabel('u / u_max')
         ax.set_ylabel('y [m]')
         ax.legend(fontsize=8)
-        fig.tight_layout()
-        fig.savefig(self.output_dir + '/u_vs_y.png', dpi=150)
-        plt.close(fig)
+        self.save_figure(fig, 'u_vs_y.png')
 
 
 if __name__ == '__main__':

@@ -125,18 +125,13 @@ class SettlingCylinder(SPHDEMApplication):
         return out
 
     def _plot(self, t, v, t_fem, v_fem):
-        import matplotlib
-        matplotlib.use('Agg')
-        import matplotlib.pyplot as plt
-        fig, ax = plt.subplots(figsize=(5, 4))
+        fig, ax = self.new_figure(figsize=(5, 4))
         ax.plot(t_fem, v_fem, 'ko', ms=4, label='FEM, Glowinski et al. 2001')
         ax.plot(t, v, 'r-', label='sph_dem, D/dx = %g' % self.options.d_dx)
         ax.set_xlabel('t [s]')
         ax.set_ylabel('vertical velocity [m/s]')
         ax.legend(fontsize=8)
-        fig.tight_layout()
-        fig.savefig(os.path.join(self.output_dir, 'velocity.png'), dpi=150)
-        plt.close(fig)
+        self.save_figure(fig, 'velocity.png')
 
 
 if __name__ == '__main__':

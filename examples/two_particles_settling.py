@@ -150,10 +150,7 @@ class TwoParticlesSettling(SPHDEMApplication):
         return out
 
     def _plot(self, c):
-        import matplotlib
-        matplotlib.use('Agg')
-        import matplotlib.pyplot as plt
-        fig, ax = plt.subplots(figsize=(5.5, 4))
+        fig, ax = self.new_figure(figsize=(5.5, 4))
         for k, colour in ((1, 'r'), (2, 'b')):
             for source, style in (('Hashemi_2012', 'o'), ('Ng_2021', 's')):
                 ax.plot(*reference(source, k), colour + style, ms=3,
@@ -163,9 +160,7 @@ class TwoParticlesSettling(SPHDEMApplication):
         ax.set_xlabel('t [s]')
         ax.set_ylabel('vertical velocity [m/s]')
         ax.legend(fontsize=7)
-        fig.tight_layout()
-        fig.savefig(os.path.join(self.output_dir, 'velocities.png'), dpi=150)
-        plt.close(fig)
+        self.save_figure(fig, 'velocities.png')
 
 
 if __name__ == '__main__':

@@ -197,14 +197,11 @@ class WedgeEntry(SPHDEMApplication):
         return out
 
     def _plot(self, t, speed, force):
-        import matplotlib
-        matplotlib.use('Agg')
-        import matplotlib.pyplot as plt
         o = self.options
         ms = 1e3 * t
         label = 'sph_dem, dx = %g mm' % (1e3 * o.dx)
         if o.mode == 'free':
-            fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 4))
+            fig, (a1, a2) = self.new_figure(1, 2, figsize=(10, 4))
             for name, style in (('experiment', 'ko'), ('BEM', 'b--'),
                                 ('SPH', 'g:')):
                 tr, vr = reference(name)
@@ -214,7 +211,7 @@ class WedgeEntry(SPHDEMApplication):
             tr, fr = reference('SPH force')
             a2.plot(1e3 * tr, fr, 'g:', label='SPH, Sun et al. 2015')
         else:
-            fig, a2 = plt.subplots(figsize=(5, 4))
+            fig, a2 = self.new_figure(figsize=(5, 4))
             a2.plot(ms, wagner_force(t), 'b--', label='Wagner')
             a2.plot(ms, von_karman_force(t), 'k:', label='von Karman')
         a2.plot(ms, force, 'r-', lw=0.7, label=label)
@@ -224,10 +221,7 @@ class WedgeEntry(SPHDEMApplication):
         for ax in fig.axes:
             ax.set_xlabel('t [ms]')
             ax.legend(fontsize=8)
-        fig.tight_layout()
-        fig.savefig(os.path.join(self.output_dir, 'wedge_%s.png' % o.mode),
-                    dpi=150)
-        plt.close(fig)
+        self.save_figure(fig, 'wedge_%s.png' % o.mode)
 
 
 if __name__ == '__main__':

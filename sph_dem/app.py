@@ -340,6 +340,24 @@ class SPHDEMApplication(Application):
             np.savez(path, **self.history)
         return dict(np.load(path))
 
+    @staticmethod
+    def new_figure(*args, **kw):
+        """A figure and its axes, ``pyplot.subplots(*args, **kw)``, drawn
+        without a display (matplotlib's Agg backend); write it with
+        :meth:`save_figure`."""
+        import matplotlib
+        matplotlib.use('Agg')
+        import matplotlib.pyplot as plt
+        return plt.subplots(*args, **kw)
+
+    def save_figure(self, fig, name):
+        """Lay ``fig`` out, write it to ``name`` in the output directory at
+        150 dpi and close it."""
+        import matplotlib.pyplot as plt
+        fig.tight_layout()
+        fig.savefig(os.path.join(self.output_dir, name), dpi=150)
+        plt.close(fig)
+
     def save_results(self, errors, curves, **extra):
         """Write results.json. Post-processing alone (``--post-process``)
         keeps the code version of the run from its earlier results.json
@@ -615,10 +633,7 @@ class StirredTankApplication(SPHDEMApplication):
                               'T_particles': st['T_particles']}}
         self.save_results(errors, curves, densities=list(self.rho),
                           dx=self.dx, **extra)
-        import matplotlib
-        matplotlib.use('Agg')
-        import matplotlib.pyplot as plt
-        fig, (ax, ax_p) = plt.subplots(2, 1, figsize=(5, 5), sharex=True)
+        fig, (ax, ax_p) = self.new_figure(2, 1, figsize=(5, 5), sharex=True)
         for key, label in (('lacey', 'Lacey index'),
                            ('suspended', 'suspended fraction'),
                            ('resting', 'resting fraction'),
@@ -629,9 +644,7 @@ class StirredTankApplication(SPHDEMApplication):
         ax_p.plot(st['t'], st['power'])
         ax_p.set_ylabel('stirrer power [W%s]' % ('/m' if dim == 2 else ''))
         ax_p.set_xlabel('t [s]')
-        fig.tight_layout()
-        fig.savefig(os.path.join(self.output_dir, 'mixing.png'), dpi=150)
-        plt.close(fig)
+        self.save_figure(fig, 'mixing.png')
         print('Stirred tank (%s m/s, rho %s):' % (self.options.speed,
                                                   self.rho),
               {k: v if v is None else '%.3g' % v for k, v in errors.items()})
