@@ -65,10 +65,14 @@ def load_example(name):
     installed from it (``pip install -e .``)."""
     path = os.path.join(EXAMPLES_DIR, name + '.py')
     if not os.path.isfile(path):
+        there = sorted(f[:-3] for f in os.listdir(EXAMPLES_DIR)
+                       if f.endswith('.py')) \
+            if os.path.isdir(EXAMPLES_DIR) else []
         raise FileNotFoundError(
             'no example %r: %s does not exist. Name a script of %s without '
-            '".py", from a clone with sph_dem installed from it '
-            '(pip install -e .).' % (name, path, EXAMPLES_DIR))
+            '".py" (%s), from a clone with sph_dem installed from it '
+            '(pip install -e .).' % (name, path, EXAMPLES_DIR,
+                                     ', '.join(there) or 'none there'))
     spec = importlib.util.spec_from_file_location(name, path)
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)

@@ -157,12 +157,15 @@ class BodyContact:
                  gap=0.0, v_max=1.0, steps_per_contact=50, friction=0.0,
                  wall_friction=0.0, obstacles=()):
         if planes and wall_material is None:
-            raise ValueError('BodyContact: wall_material is needed with '
-                             'plane walls.')
+            raise ValueError('BodyContact: plane walls need wall_material, '
+                             'the walls\' Material (E, nu, rho), e.g. '
+                             'Material(69e9, 0.3, 2700.0) for aluminium.')
         if radius is None and planes and point_radius is None:
-            raise ValueError('BodyContact: give the bodies a contact radius, '
-                             'or point_radius (half the particle spacing) '
-                             'for contact through their surface particles.')
+            raise ValueError('BodyContact: give radius (one contact radius '
+                             'per body, for disks and spheres), or '
+                             'point_radius (half the particle spacing) for '
+                             'contact through the bodies\' surface '
+                             'particles.')
         self.material = material
         self.radius = None if radius is None else np.asarray(radius, float)
         self.planes = list(planes)
@@ -177,7 +180,9 @@ class BodyContact:
         self.obstacles = list(obstacles)
         if self.obstacles and self.radius is None:
             raise ValueError('BodyContact: obstacles are touched by bodies '
-                             'with a contact radius (disks, spheres).')
+                             'with a contact radius: give radius (one per '
+                             'body, for disks and spheres), or no '
+                             'obstacles.')
         self.point_radius = point_radius
         self.gap = gap
         self.v_max = v_max

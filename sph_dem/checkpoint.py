@@ -80,7 +80,9 @@ def restore_array_state(pa, state):
             if target.shape != values.shape:
                 raise ValueError(
                     'checkpoint: %r of array %r has shape %s in the '
-                    'checkpoint and %s in the scene.'
+                    'checkpoint and %s in the scene; resume with the '
+                    'options the run was started with, or start it again '
+                    'without --resume.'
                     % (name, pa.name, values.shape, target.shape))
             target[:] = values
 
@@ -135,12 +137,16 @@ def restore_checkpoint(data, solver, particles, objects):
     the solver's time, step and count."""
     arrays = {pa.name: pa for pa in particles}
     if set(arrays) != set(data['arrays']):
-        raise ValueError('checkpoint: arrays %s, the scene has %s.'
+        raise ValueError('checkpoint: arrays %s, the scene has %s; resume '
+                         'with the options the run was started with, or '
+                         'start it again without --resume.'
                          % (sorted(data['arrays']), sorted(arrays)))
     for name, state in data['arrays'].items():
         restore_array_state(arrays[name], state)
     if set(objects) != set(data['objects']):
-        raise ValueError('checkpoint: objects %s, the scene has %s.'
+        raise ValueError('checkpoint: objects %s, the scene has %s; resume '
+                         'with the options the run was started with, or '
+                         'start it again without --resume.'
                          % (sorted(data['objects']), sorted(objects)))
     for name, state in data['objects'].items():
         restore_object_state(objects[name], state)

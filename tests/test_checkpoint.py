@@ -10,7 +10,7 @@ from pysph.base.utils import get_particle_array
 
 from sph_dem.checkpoint import (array_state, check_same_options,
                                 object_state, restore_array_state,
-                                restore_object_state)
+                                restore_checkpoint, restore_object_state)
 from sph_dem.rigid_body import RigidBodies
 
 R, DT = 0.05, 1e-4
@@ -88,6 +88,20 @@ def test_array_state_refuses_another_scene():
     saved = array_state(get_particle_array(name='fluid', x=[0.0, 1.0]))
     with pytest.raises(ValueError, match="'fluid' has 2 particles"):
         restore_array_state(get_particle_array(name='fluid', x=[0.0]), saved)
+    again = get_particle_array(name='fluid', x=[0.0, 1.0])
+    again.add_property('f', stride=3)
+    saved = array_state(again)
+    again.remove_property('f')
+    again.add_property('f', stride=2)
+    with pytest.raises(ValueError, match="'f' of array 'fluid' has shape "
+                       r"\(6,\) in the checkpoint and \(4,\) in the scene; "
+                       'resume with the options'):
+        restore_array_state(again, saved)
+    with pytest.raises(ValueError, match=r"arrays \['fluid', 'wall'\], the "
+                       "scene has \\['fluid'\\]; resume with the options the "
+                       'run was started with, or start it again without'):
+        restore_checkpoint({'arrays': {'fluid': saved, 'wall': saved},
+                            'objects': {}}, None, [again], {})
 
 
 def test_unreadable_or_other_version_checkpoints_are_refused(tmp_path):

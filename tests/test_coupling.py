@@ -754,6 +754,20 @@ def _collide_immersed(substeps, dt, added_mass=0.01):
     return _step_for(bodies, dt, 3e-3, fluid_force)
 
 
+def test_body_contact_input_errors_name_the_fix():
+    from sph_dem.body_contact import BodyContact
+    from sph_dem.materials import Material
+    from sph_dem.scheme import box_planes
+    pvc, floor = Material(3e9, 0.38, 1400.0), box_planes((0, 0), (1, 1),
+                                                         ('-y',))
+    with pytest.raises(ValueError, match='plane walls need wall_material'):
+        BodyContact(pvc, planes=floor)
+    with pytest.raises(ValueError, match='give radius .* or point_radius'):
+        BodyContact(pvc, planes=floor, wall_material=pvc)
+    with pytest.raises(ValueError, match='obstacles .* give radius'):
+        BodyContact(pvc, point_radius=0.01, obstacles=[object()])
+
+
 def test_contact_substeps_move_the_added_mass_of_an_immersed_body():
     """The same collision with bodies that carry as much added mass as
     their own: 50 contact sub-steps of each 0.5 ms step give the motion of
