@@ -29,9 +29,8 @@ import numpy as np
 
 from sph_dem.analysis import BodyHistory, fluid_inside_body
 from sph_dem.app import SPHDEMApplication
-from sph_dem.geometry import (particle_array, round_body, shrunk, solid_body,
-                              still_water_tank, add_surface_layer,
-                              tank_faces)
+from sph_dem.geometry import (body_members, round_body, shrunk, solid_body,
+                              still_water_tank, tank_faces)
 from sph_dem.body_contact import BodyContact
 from sph_dem.materials import Material
 from sph_dem.scheme import SPHDEMScheme, box_planes
@@ -131,9 +130,7 @@ class BodyInStillWater(SPHDEMApplication):
                                        layers, RHO0, self.scheme.c0, G,
                                        exclude=self.inside)
         body_xy, mass = self.body(layers)
-        body = particle_array('body', body_xy, dx, RHO0, o.hdx,
-                              body_id=np.zeros(body_xy[0].size, int))
-        add_surface_layer(body, self.inside, body_xy, dx)
+        body = body_members('body', body_xy, dx, RHO0, o.hdx, self.inside)
         self.scheme.setup_properties([fluid, wall, body])
         contact = BodyContact(
             Material(o.E, 0.3, o.ratio * RHO0),

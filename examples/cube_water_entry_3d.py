@@ -36,9 +36,8 @@ from sph_dem.analysis import (BodyHistory, fluid_inside_body, read_csv,
 from sph_dem.analytic import quasi_steady_sinking
 from sph_dem.app import SPHDEMApplication
 from sph_dem.body_contact import BodyContact
-from sph_dem.geometry import (particle_array, shrunk, solid_body,
-                              still_water_tank, add_surface_layer,
-                              tank_faces)
+from sph_dem.geometry import (body_members, shrunk, solid_body,
+                              still_water_tank, tank_faces)
 from sph_dem.materials import Material
 from sph_dem.scheme import SPHDEMScheme, box_planes
 from sph_dem.validation import (Watchdog, require_non_negative,
@@ -114,9 +113,7 @@ class CubeWaterEntry3D(SPHDEMApplication):
                                        G, exclude=self.inside)
         xyz, mass = solid_body(self.inside, c - 0.5 * SIDE, c + 0.5 * SIDE, dx,
                                layers, RHO_B, origin=(0.0, 0.0, 0.0))
-        cube = particle_array('cube', xyz, dx, RHO0, o.hdx,
-                              body_id=np.zeros(xyz[0].size, int))
-        add_surface_layer(cube, self.inside, xyz, dx)
+        cube = body_members('cube', xyz, dx, RHO0, o.hdx, self.inside)
         self.scheme.setup_properties([fluid, wall, cube])
         planes = box_planes((0, 0, 0), (LX, DEPTH + SIDE, LZ),
                             tank_faces(3))

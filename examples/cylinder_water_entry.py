@@ -43,8 +43,8 @@ from sph_dem.analysis import (BodyHistory, fluid_inside_body, read_csv,
                               refdata_dir, rms)
 from sph_dem.app import SPHDEMApplication
 from sph_dem.body_contact import BodyContact
-from sph_dem.geometry import (disk_mass_properties, particle_array, shrunk,
-                              solid_body, still_water_tank, add_surface_layer)
+from sph_dem.geometry import (body_members, disk_mass_properties, shrunk,
+                              solid_body, still_water_tank)
 from sph_dem.materials import Material
 from sph_dem.scheme import PlaneWall, SPHDEMScheme
 from sph_dem.validation import Watchdog, require_choice, require_positive
@@ -148,9 +148,7 @@ class CylinderWaterEntry(SPHDEMApplication):
         centre = np.array(START)
         xy, _ = solid_body(in_cylinder, centre - 0.5 * D, centre + 0.5 * D, dx,
                            layers, o.density, origin=(0.0, 0.0))
-        cylinder = particle_array('cylinder', xy, dx, RHO0, o.hdx,
-                                  body_id=np.zeros(xy[0].size, int))
-        add_surface_layer(cylinder, in_cylinder, xy, dx)
+        cylinder = body_members('cylinder', xy, dx, RHO0, o.hdx, in_cylinder)
         self.scheme.setup_properties([cylinder])
         cylinder.v[:] = -o.speed
         # The experiment's mass. The fill the fluid's buoyancy acts on is

@@ -25,8 +25,7 @@ import numpy as np
 
 from sph_dem.analysis import BodyHistory, load_output, output_files
 from sph_dem.app import SPHDEMApplication
-from sph_dem.geometry import (particle_array, solid_body, still_water_tank,
-                              add_surface_layer)
+from sph_dem.geometry import body_members, solid_body, still_water_tank
 from sph_dem.scheme import SPHDEMScheme
 from sph_dem.validation import Watchdog, require_positive
 from sph_dem.walls import wall_layers
@@ -82,9 +81,7 @@ class FloatingBody(SPHDEMApplication):
             return (np.abs(x - c[0]) < 0.5 * B) & (np.abs(y - c[1]) < 0.5 * HB)
         xy, mass = solid_body(inside, c - 0.5 * B, c + 0.5 * B, dx, layers,
                               o.ratio * RHO0, origin=(0.0, 0.0))
-        box = particle_array('box', xy, dx, RHO0, o.hdx,
-                             body_id=np.zeros(xy[0].size, int))
-        add_surface_layer(box, inside, xy, dx)
+        box = body_members('box', xy, dx, RHO0, o.hdx, inside)
         self.scheme.setup_properties([fluid, wall, box])
         self.bodies = self.scheme.make_rigid_bodies(box,
                                                     mass_properties=[mass])

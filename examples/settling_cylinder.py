@@ -26,8 +26,8 @@ import numpy as np
 
 from sph_dem.analysis import BodyHistory, read_csv, refdata_dir, rms
 from sph_dem.app import SPHDEMApplication
-from sph_dem.geometry import (add_surface_layer, ball, disk_mass_properties,
-                              particle_array, solid_body, still_water_tank)
+from sph_dem.geometry import (ball, body_members, disk_mass_properties,
+                              solid_body, still_water_tank)
 from sph_dem.scheme import SPHDEMScheme
 from sph_dem.validation import Watchdog, require_positive
 from sph_dem.walls import wall_layers
@@ -82,9 +82,7 @@ class SettlingCylinder(SPHDEMApplication):
                                        exclude=inside, closed=True)
         body_xy, _ = solid_body(inside, centre - 0.5 * D, centre + 0.5 * D,
                                 dx, layers, RHO_B, origin=(0.0, 0.0))
-        cylinder = particle_array('cylinder', body_xy, dx, RHO_F, o.hdx,
-                                  body_id=np.zeros(body_xy[0].size, int))
-        add_surface_layer(cylinder, inside, body_xy, dx)
+        cylinder = body_members('cylinder', body_xy, dx, RHO_F, o.hdx, inside)
         self.scheme.setup_properties([fluid, wall, cylinder])
         mass = disk_mass_properties(centre, 0.5 * D, RHO_B, 2)
         g_reduced = (0.0, -(1.0 - RHO_F / RHO_B) * G, 0.0)

@@ -36,8 +36,7 @@ import numpy as np
 from sph_dem.analysis import (BodyHistory, load_output, output_files,
                               read_csv, refdata_dir, rms)
 from sph_dem.app import SPHDEMApplication
-from sph_dem.geometry import (particle_array, solid_body, still_water_tank,
-                              add_surface_layer)
+from sph_dem.geometry import body_members, solid_body, still_water_tank
 from sph_dem.rigid_body import MassProperties
 from sph_dem.scheme import SPHDEMScheme
 from sph_dem.validation import Watchdog, require_choice, require_positive
@@ -126,9 +125,7 @@ class WedgeEntry(SPHDEMApplication):
         # The wedge's mass is given, not its density: scale the solid's.
         scale = MASS / solid.mass
         mass = MassProperties(MASS, solid.centre, scale * solid.inertia)
-        wedge = particle_array('wedge', xy, dx, RHO0, o.hdx,
-                               body_id=np.zeros(xy[0].size, int))
-        add_surface_layer(wedge, inside, xy, dx)
+        wedge = body_members('wedge', xy, dx, RHO0, o.hdx, inside)
         self.scheme.setup_properties([fluid, wall, wedge])
         wedge.v[:] = -V0
         self.bodies = self.scheme.make_rigid_bodies(wedge,

@@ -457,6 +457,17 @@ def add_surface_layer(members, inside, coords, dx):
     members.add_property('depth', data=depth)
 
 
+def body_members(name, coords, dx, rho, hdx, inside):
+    """The member particles of one rigid body (``body_id`` 0) at
+    ``coords`` (e.g. from :func:`solid_body`): a :func:`particle_array` of
+    density ``rho`` (the fluid's, for which the members are ghosts) with the
+    surface layer of the body ``inside`` (:func:`add_surface_layer`)."""
+    members = particle_array(name, coords, dx, rho, hdx,
+                             body_id=np.zeros(coords[0].size, int))
+    add_surface_layer(members, inside, coords, dx)
+    return members
+
+
 def _nearest_surface(inside, pts, dx):
     """Normals (3, n, 3) and depths (n) of :func:`add_surface_layer` for
     the lattice points ``pts`` (n, dim) of one solid."""

@@ -17,8 +17,8 @@ from sph_dem.analysis import read_results
 from sph_dem.coupling import FluidForceOnBody, SurfaceRepulsionReaction
 from sph_dem.fluid import (LaminarViscosityGhost, MonaghanArtificialViscosity,
                            PressureGradient, VISCOUS_ETA)
-from sph_dem.geometry import (add_surface_layer, particle_array, round_body,
-                              solid_body)
+from sph_dem.geometry import (add_surface_layer, body_members, particle_array,
+                              round_body, solid_body)
 from sph_dem.integrator import KickDriftKickIntegrator, RigidBodyKDKIntegrator
 from sph_dem.walls import BoundaryRepulsion, SurfaceRepulsion
 from sph_dem.rigid_body import MassProperties, RigidBodies
@@ -204,8 +204,10 @@ def test_surface_layer_finds_the_nearest_point_of_the_surface():
         return np.hypot(x, y) < 0.1
     xy, _ = solid_body(block, (-0.03, -0.02), (0.03, 0.02), dx, 3, 1000.0,
                        origin=(0.0, 0.0))
-    members = particle_array('block', xy, dx, 1000.0, 1.2)
-    add_surface_layer(members, block, xy, dx)
+    members = body_members('block', xy, dx, 1000.0, 1.2, block)
+    assert members.get_number_of_particles() == 24
+    np.testing.assert_array_equal(members.body_id, 0)
+    np.testing.assert_allclose(members.m, 1000.0 * dx ** 2)
     i, j = np.round(xy[0] / dx - 0.5), np.round(xy[1] / dx - 0.5)
     normal = np.c_[members.nx, members.ny, members.nz]
     # A 6 x 4 block of cells: its 16 outer members lie half a spacing below
