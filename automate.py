@@ -115,10 +115,11 @@ def record_or_results(problem, name, case, thin=('stirrer', 'mixing'),
                       every=RECORD_EVERY, opts=None, since=None):
     """A case's results: from its run here, or else from its record.
 
-    A completed run's ``results.json`` is kept, with the curves named in
-    ``thin`` thinned to every ``every``-th point, as the committed record
-    ``docs/records/<problem>/<name>.json`` (its summary numbers are
-    from the full series). Study cases take hours each, more
+    The ``results.json`` of a run that completed or stopped on a check
+    (``status: unstable``; the same code and options stop the same way) is
+    kept, with the curves named in ``thin`` thinned to every ``every``-th
+    point, as the committed record ``docs/records/<problem>/<name>.json``
+    (its summary numbers are from the full series). Study cases take hours each, more
     than one session of this machine, and the outputs of a session do not
     outlive it; the records let the study's table and summary figures
     gather cases run in different sessions. Each record names the code that
@@ -141,7 +142,7 @@ def record_or_results(problem, name, case, thin=('stirrer', 'mixing'),
     if (opts is not None and not same_options(res, opts)) or (
             since is not None and not made_with_model(res, since)):
         return res, 'outdated ' + source
-    if source == 'run' and res['status'] == 'completed':
+    if source == 'run' and res['status'] in ('completed', 'unstable'):
         kept = dict(res, curves={
             k: ({a: v[::every] for a, v in c.items()} if k in thin else c)
             for k, c in res['curves'].items()})
@@ -203,10 +204,10 @@ class CaseTask(PySPHTask):
       (automan then sees an error): run again, it would start from zero.
       ``python examples/<script>.py --post-process <dir>`` redoes the rest;
     - a case with no results here whose committed ``record`` (set by its
-      problem, :func:`record_or_results`) completed with the case's
-      options and with code that contains ``since``: the record is what
-      its problem's tables and figures use. Removing the record runs the
-      case again.
+      problem, :func:`record_or_results`) completed, or stopped on a check,
+      with the case's options and with code that contains ``since``: the
+      record is what its problem's tables and figures use. Removing the
+      record runs the case again.
     """
 
     since = None
@@ -240,13 +241,15 @@ class CaseTask(PySPHTask):
         elif self.record is not None and os.path.exists(self.record):
             with open(self.record) as f:
                 res = json.load(f)
-            if res.get('status') == 'completed' and \
+            if res.get('status') in ('completed', 'unstable') and \
                     same_options(res, self.options) and (
                         self.since is None or
                         made_with_model(res, self.since)):
-                print('automate: %s has a record (%s); not run again '
+                print('automate: %s has a record (%s%s); not run again '
                       'unless the record is removed.'
-                      % (self.output_dir, self.record))
+                      % (self.output_dir, self.record,
+                         ', stopped on a check: ' + res.get('message', '')
+                         if res['status'] == 'unstable' else ''))
                 return True
         return super()._is_done()
 

@@ -133,18 +133,48 @@ def test_a_checkout_without_the_model_change_commit_says_so(automate):
         automate.made_since('unknown', 'f' * 40)
 
 
-def test_stopped_case_is_not_recorded(tmp_path, monkeypatch, automate):
+def test_a_case_stopped_on_a_check_is_recorded_and_not_run_again(
+        tmp_path, monkeypatch, automate):
+    """The same code and options stop the same way: a case that stopped on
+    a check is recorded, and on a machine without its outputs its record
+    stands for it, in the tables and for automan. A case stopped with only
+    a checkpoint (its session ended) has no results and no record."""
+    from sph_dem.analysis import git_version
     monkeypatch.setattr(automate, 'RECORD_DIR', str(tmp_path / 'records'))
-    (tmp_path / 'results.json').write_text(json.dumps(
-        {'status': 'unstable', 'curves': {}}))
+    run = tmp_path / 'run'
+    run.mkdir()
+    opts = {'speed': 5.0, 'size_ratio': 1.2}
+    stop = {'status': 'unstable', 'curves': {}, 'message': 'overlap at 3.1 s',
+            'parameters': opts, 'code_version': git_version()}
+    (run / 'results.json').write_text(json.dumps(stop))
 
     class Case:
-        def input_path(self, *args):
-            return str(tmp_path.joinpath(*args))
+        def __init__(self, path):
+            self.path = path
 
-    got, source = automate.record_or_results('study', 'x', Case())
+        def input_path(self, *args):
+            return str(self.path.joinpath(*args))
+
+    got, source = automate.record_or_results('study', 'x', Case(run),
+                                             opts=opts)
     assert source == 'run' and got['status'] == 'unstable'
-    assert not (tmp_path / 'records').exists()
+    record = tmp_path / 'records' / 'study' / 'x.json'
+    assert json.loads(record.read_text())['message'] == 'overlap at 3.1 s'
+    elsewhere = tmp_path / 'elsewhere'
+    elsewhere.mkdir()
+    got, source = automate.record_or_results('study', 'x', Case(elsewhere),
+                                             opts=opts)
+    assert source == 'record' and got['status'] == 'unstable'
+    task = automate.CaseTask('python x.py', str(elsewhere), {})
+    task.options, task.record = opts, str(record)
+    assert task._is_done()
+    task.options = dict(opts, speed=3.0)
+    assert not task._is_done()
+    checkpoint_only = tmp_path / 'checkpoint_only'
+    checkpoint_only.mkdir()
+    (checkpoint_only / 'checkpoint.pkl').write_bytes(b'')
+    assert automate.record_or_results('study', 'y', Case(checkpoint_only)) \
+        == (None, None)
 
 
 def test_results_name_the_code_that_made_them(tmp_path):
