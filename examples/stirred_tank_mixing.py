@@ -14,7 +14,10 @@ Stirrers (``--stirrer``):
 - ``paddle``: 0.11 m wide, 0.75 m tall, centred on the free surface, its
   centre 3 D from the left wall; it starts moving at 1 s and travels back
   and forth at ``--speed`` to 3 D from the right wall
-  (:class:`sph_dem.stirrers.PaddleMotion`);
+  (:class:`sph_dem.stirrers.PaddleMotion`). ``--paddle-turn`` moves its
+  start and turns to another distance from the walls: with 3 D, the
+  paper's, a row of two disks of the size ratio's larger radius between
+  its face and a wall is pressed beyond the overlap bound at a turn;
 - ``impeller``: two crossed blades 0.11 m x 0.9 m turning about a shaft at
   the tank's centre, 6 D above the bottom, with tip speed ``--speed``
   (:class:`sph_dem.stirrers.RotatingImpeller`).
@@ -115,6 +118,11 @@ class StirredTankMixing(StirredTankApplication):
                            'by 1 %%. The artificial viscosity, alpha h c0 / 8, '
                            'grows with c0: lower --alpha in proportion to keep '
                            'the model fluid (the study: c0 100, alpha 0.0416).')
+        group.add_argument('--paddle-turn', type=float, default=3.0,
+                           dest='paddle_turn',
+                           help='Distance of the paddle\'s centre from the '
+                           'wall at its start and its turns, in D (3, the '
+                           'paper\'s, leaves its face 2.5 D from the wall).')
         group.add_argument('--lid', action='store_true', default=False,
                            help='Close the tank at the top of its walls (for '
                            'fast stirrers, whose jets overtop the walls).')
@@ -125,6 +133,13 @@ class StirredTankMixing(StirredTankApplication):
         require_positive('--d-dx', o.d_dx, 'Use 5 (small) to 10.')
         require_choice('--stirrer', o.stirrer, ('paddle', 'impeller'))
         require_positive('--size-ratio', o.size_ratio)
+        # The paddle clear of the wall, and of the left column's lower
+        # block (from 9 D - 1.5 pitch - D / 2, about 7.2 D) at its start.
+        if not 1.0 <= o.paddle_turn <= 6.0:
+            raise ValueError('--paddle-turn must be from 1 (the paddle\'s '
+                             'face half a D from the wall) to 6 (clear of '
+                             'the disks\' left column) D, got %g.'
+                             % o.paddle_turn)
         self.consume_stirred_tank_options()
         self.dx = D / o.d_dx
         require_whole_cells('--d-dx', o.d_dx, self.dx, (WIDTH, DEPTH,
@@ -191,7 +206,8 @@ class StirredTankMixing(StirredTankApplication):
         lattice boxes it is made of."""
         o = self.options
         if o.stirrer == 'paddle':
-            boxes = [lattice_box(self.dx, (3 * D, DEPTH), PADDLE)]
+            boxes = [lattice_box(self.dx, (o.paddle_turn * D, DEPTH),
+                                 PADDLE)]
         else:
             c = (0.5 * WIDTH, SHAFT_HEIGHT)
             boxes = [lattice_box(self.dx, c, BLADE),
@@ -199,8 +215,9 @@ class StirredTankMixing(StirredTankApplication):
         inside = box_union(boxes)
         centre = 0.5 * (boxes[0][0] + boxes[0][1])
         if o.stirrer == 'paddle':
-            motion = PaddleMotion(o.speed, centre[0], WIDTH - 3 * D,
-                                  start=1.0, ramp=0.2)
+            motion = PaddleMotion(o.speed, centre[0],
+                                  WIDTH - o.paddle_turn * D, start=1.0,
+                                  ramp=0.2)
         else:
             motion = RotatingImpeller(o.speed / (0.5 * BLADE[0]), start=1.0,
                                       ramp=1.0)

@@ -177,7 +177,8 @@ def test_paddle_turn_squeezes_two_large_disks_beyond_the_overlap_bound():
     from sph_dem.materials import Material, squeezed_row
     module = load_example('stirred_tank_mixing')
     app = module.StirredTankMixing()
-    app.options = SimpleNamespace(stirrer='paddle', speed=3.0)
+    app.options = SimpleNamespace(stirrer='paddle', speed=3.0,
+                                  paddle_turn=3.0)
     D = module.D
     app.dx = dx = D / 5
     clearance = app.clearance_at_the_turns()
@@ -196,6 +197,17 @@ def test_paddle_turn_squeezes_two_large_disks_beyond_the_overlap_bound():
     assert app.squeeze_at_the_turns() == pytest.approx(0.081, abs=1e-3)
     app.options.size_ratio = 1.0
     assert app.squeeze_at_the_turns() < 0.0
+    # Turning 4 D from the walls leaves 3.5 D, room for two large disks and
+    # their three gaps (0.330 m): no squeeze. But a row of three, one small
+    # and two large, fits there touching (0.374 m) and is pressed 7 % of the
+    # small radius beyond its gaps (docs/stirred_tank.md).
+    app.options.paddle_turn, app.options.size_ratio = 4.0, 1.2
+    clearance = app.clearance_at_the_turns()
+    assert clearance == pytest.approx(3.5 * D)
+    assert app.squeeze_at_the_turns() < 0.0
+    F, depths = squeezed_row([0.5 * D, R, R], clearance, dx, disk, wall)
+    assert F == pytest.approx(507e3, rel=2e-3)
+    assert (max(depths) - dx) / (0.5 * D) == pytest.approx(0.070, abs=1e-3)
 
 
 @pytest.mark.parametrize('args, word', [
@@ -213,6 +225,8 @@ def test_paddle_turn_squeezes_two_large_disks_beyond_the_overlap_bound():
     (['--size-ratio', '0.3'], '--size-ratio'),
     # 15 D / dx = 82.5 spacings of fluid depth.
     (['--d-dx', '5.5'], '--d-dx = 5.5 gives dx'),
+    (['--paddle-turn', '0.5'], '--paddle-turn must be from 1'),
+    (['--paddle-turn', '7'], '--paddle-turn must be from 1'),
 ])
 def test_stirred_tank_bad_input_is_a_clear_value_error(run_example, args,
                                                         word):
