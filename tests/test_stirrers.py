@@ -208,6 +208,17 @@ def test_paddle_turn_squeezes_two_large_disks_beyond_the_overlap_bound():
     F, depths = squeezed_row([0.5 * D, R, R], clearance, dx, disk, wall)
     assert F == pytest.approx(507e3, rel=2e-3)
     assert (max(depths) - dx) / (0.5 * D) == pytest.approx(0.070, abs=1e-3)
+    # At 3.3 D (0.308 m from face to wall at both ends) three disks do not
+    # fit touching (0.33 m), and two large ones are pressed to 147 kN/m,
+    # their surfaces still 17 % of R apart.
+    app.options.paddle_turn = 3.3
+    clearance = app.clearance_at_the_turns()
+    assert clearance == pytest.approx(0.308) and 3 * D > clearance
+    (lo, _), = app.stirrer_shape()[3]
+    assert lo[0] == pytest.approx(0.308)
+    F, depths = squeezed_row([R, R], clearance, dx, disk, wall)
+    assert F == pytest.approx(146.5e3, rel=2e-3)
+    assert (dx - depths[1]) / R == pytest.approx(0.167, abs=1e-3)
 
 
 @pytest.mark.parametrize('args, word', [
