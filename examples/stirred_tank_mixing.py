@@ -63,7 +63,7 @@ from sph_dem.geometry import (add_surface_layer, ball, box_union,
                               lattice_box, particle_array, round_bodies,
                               solid_body, still_water_tank, tank_faces,
                               union)
-from sph_dem.materials import Material, squeezed_row
+from sph_dem.materials import Material, worst_squeezed_row
 from sph_dem.mixing import mixing_series
 from sph_dem.scheme import SPHDEMScheme, box_planes
 from sph_dem.stirrers import PaddleMotion, RotatingImpeller
@@ -231,16 +231,15 @@ class StirredTankMixing(StirredTankApplication):
         return WIDTH - (turn + 0.5 * (hi[0] - lo[0]))
 
     def squeeze_at_the_turns(self):
-        """How deep two of the largest disks in a row between the paddle's
-        face at its turns and the end wall are pressed into each other
-        beyond the contact gap, over their radius (the prescribed paddle
-        squeezes such a row whatever the force; materials.squeezed_row)."""
-        r = max(self.radii())
-        _, depths = squeezed_row([r, r], self.clearance_at_the_turns(),
-                                 self.dx,
-                                 Material(**self.PARTICLE),
-                                 Material(**self.WALL))
-        return (depths[1] - self.dx) / r
+        """How deep the worst row of disks that can form between the
+        paddle's face at its turns and the end wall is pressed beyond the
+        contact gap, over the radius there, and that row's radii (the
+        prescribed paddle squeezes such a row whatever the force;
+        materials.worst_squeezed_row)."""
+        return worst_squeezed_row(set(self.radii()),
+                                  self.clearance_at_the_turns(), self.dx,
+                                  Material(**self.PARTICLE),
+                                  Material(**self.WALL))
 
     def create_particles(self):
         o, dx = self.options, self.dx
@@ -248,14 +247,16 @@ class StirredTankMixing(StirredTankApplication):
         centres, pop = self.disk_centres()
         radius = np.where(pop == 0, *self.radii())
         stir_inside, _, motion, boxes = self.stirrer_shape()
-        squeeze = self.squeeze_at_the_turns() if o.stirrer == 'paddle' \
-            else 0.0
+        squeeze, row = self.squeeze_at_the_turns() \
+            if o.stirrer == 'paddle' else (0.0, ())
         if squeeze > o.max_overlap:
-            print('sph_dem: warning: two disks of radius %g m in a row at '
-                  'the paddle\'s turn would be pressed %.1f %% of R into '
-                  'each other (bound %g %%, --max-overlap); the run stops if '
-                  'such a row forms (docs/stirred_tank.md).'
-                  % (max(self.radii()), 100 * squeeze, 100 * o.max_overlap))
+            print('sph_dem: warning: a row of disks of radii %s m at the '
+                  'paddle\'s turn would be pressed %.1f %% of R beyond '
+                  'the contact gap (bound %g %%, --max-overlap); the run '
+                  'stops if such a row forms (--paddle-turn, '
+                  'docs/stirred_tank.md).'
+                  % (', '.join('%g' % r for r in row), 100 * squeeze,
+                     100 * o.max_overlap))
 
         in_disks = [ball(c, r) for c, r in zip(centres, radius)]
         fluid, wall = still_water_tank(dx, WIDTH, DEPTH, WALL_HEIGHT, o.hdx,

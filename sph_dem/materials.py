@@ -106,6 +106,38 @@ def squeezed_row(radii, clearance, gap, particle, wall):
     return F, [(F / k) ** (2.0 / 3.0) for k in stiffness]
 
 
+def worst_squeezed_row(sizes, clearance, gap, particle, wall):
+    """The row of disks (or spheres) of radii among ``sizes``, in any order,
+    that a :func:`squeezed_row` between walls ``clearance`` apart presses
+    deepest beyond the contact ``gap``, among the rows that fit there with
+    their disks touching: a longer row cannot form, it is pushed apart
+    sideways as the walls close.
+
+    Returns ``(overlap, radii)``: the deepest contact's depth beyond the
+    gap over the smaller radius at that contact (negative while the
+    surfaces are apart; ``-1`` when no row is pressed at all), and that
+    row's radii, wall first."""
+    from itertools import combinations_with_replacement, permutations
+    worst, row = -1.0, ()
+    n = 1
+    while 2.0 * n * min(sizes) <= clearance:
+        for combo in combinations_with_replacement(sorted(sizes), n):
+            if 2.0 * sum(combo) > clearance:
+                continue
+            for radii in set(permutations(combo)):
+                F, depths = squeezed_row(radii, clearance, gap, particle,
+                                         wall)
+                if F == 0.0:
+                    continue
+                ends = (radii[0],) + tuple(map(min, radii, radii[1:])) + \
+                    (radii[-1],)
+                deepest = max((d - gap) / r for d, r in zip(depths, ends))
+                if deepest > worst:
+                    worst, row = deepest, tuple(radii)
+        n += 1
+    return worst, row
+
+
 # ----------------------------------------------------------------------------
 # Restitution
 

@@ -153,14 +153,20 @@ def test_squeezed_row_of_one_disk_against_hand_values():
     """One disk of R = 0.05 m between walls 2 R + 2 g - 0.002 m apart: each
     contact is 0.001 m deep, F = 4/3 E* sqrt(R) 0.001^1.5 with 1 / E* =
     (1 - 0.23^2) / 1e9 + (1 - 0.3^2) / 69e9, E* = 1.04135e9 Pa: F =
-    9,818 N/m. A row that fits is not squeezed."""
-    from sph_dem.materials import Material, squeezed_row
+    9,818 N/m. A row that fits is not squeezed. Two such disks do not fit
+    there touching, so the one disk is the worst row that can form, its
+    contacts 0.021 m = 0.42 R short of the gap."""
+    from sph_dem.materials import Material, squeezed_row, worst_squeezed_row
     disk, wall = Material(1e9, 0.23), Material(69e9, 0.3)
     F, depths = squeezed_row([0.05], 0.1 + 2 * 0.022 - 0.002, 0.022, disk,
                              wall)
     assert depths == pytest.approx([0.001, 0.001], rel=1e-9)
     assert F == pytest.approx(9818.0, rel=1e-4)
     assert squeezed_row([0.05, 0.05], 0.3, 0.022, disk, wall)[0] == 0.0
+    worst, row = worst_squeezed_row({0.05}, 0.1 + 2 * 0.022 - 0.002, 0.022,
+                                    disk, wall)
+    assert worst == pytest.approx(-0.42, rel=1e-9) and row == (0.05,)
+    assert worst_squeezed_row({0.05}, 0.29, 0.022, disk, wall) == (-1.0, ())
 
 
 def test_paddle_turn_squeezes_two_large_disks_beyond_the_overlap_bound():
@@ -192,22 +198,28 @@ def test_paddle_turn_squeezes_two_large_disks_beyond_the_overlap_bound():
     assert F == pytest.approx(579e3, rel=2e-3)
     assert (depths[1] - dx) / R == pytest.approx(0.081, abs=1e-3)
     assert (depths[1] - dx) / R > app.MAX_OVERLAP
-    # What the example warns of at the start of a paddle run.
+    # What the example warns of at the start of a paddle run: the worst row
+    # that fits touching (three disks do not: 0.33 m).
     app.options.size_ratio = 1.2
-    assert app.squeeze_at_the_turns() == pytest.approx(0.081, abs=1e-3)
+    squeeze, row = app.squeeze_at_the_turns()
+    assert squeeze == pytest.approx(0.081, abs=1e-3) and row == (R, R)
     app.options.size_ratio = 1.0
-    assert app.squeeze_at_the_turns() < 0.0
+    assert app.squeeze_at_the_turns()[0] < 0.0
     # Turning 4 D from the walls leaves 3.5 D, room for two large disks and
-    # their three gaps (0.330 m): no squeeze. But a row of three, one small
-    # and two large, fits there touching (0.374 m) and is pressed 7 % of the
-    # small radius beyond its gaps (docs/stirred_tank.md).
+    # their three gaps (0.330 m). But a row of three, one small and two
+    # large, fits there touching (0.374 m) and is pressed 7 % of the small
+    # radius beyond its gaps (docs/stirred_tank.md); three large do not fit
+    # touching (0.396 m).
     app.options.paddle_turn, app.options.size_ratio = 4.0, 1.2
     clearance = app.clearance_at_the_turns()
     assert clearance == pytest.approx(3.5 * D)
-    assert app.squeeze_at_the_turns() < 0.0
+    assert squeezed_row([R, R], clearance, dx, disk, wall)[0] == 0.0
     F, depths = squeezed_row([0.5 * D, R, R], clearance, dx, disk, wall)
     assert F == pytest.approx(507e3, rel=2e-3)
     assert (max(depths) - dx) / (0.5 * D) == pytest.approx(0.070, abs=1e-3)
+    squeeze, row = app.squeeze_at_the_turns()
+    assert squeeze == pytest.approx(0.070, abs=1e-3)
+    assert sorted(row) == [0.5 * D, R, R]
     # At 3.3 D (0.308 m from face to wall at both ends) three disks do not
     # fit touching (0.33 m), and two large ones are pressed to 147 kN/m,
     # their surfaces still 17 % of R apart.
@@ -219,6 +231,8 @@ def test_paddle_turn_squeezes_two_large_disks_beyond_the_overlap_bound():
     F, depths = squeezed_row([R, R], clearance, dx, disk, wall)
     assert F == pytest.approx(146.5e3, rel=2e-3)
     assert (dx - depths[1]) / R == pytest.approx(0.167, abs=1e-3)
+    squeeze, row = app.squeeze_at_the_turns()
+    assert squeeze == pytest.approx(-0.167, abs=1e-3) and row == (R, R)
 
 
 @pytest.mark.parametrize('args, word', [
