@@ -116,14 +116,15 @@ def record_or_results(problem, name, case, thin=('stirrer', 'mixing'),
     """A case's results: from its run here, or else from its record.
 
     The ``results.json`` of a run that completed or stopped on a check
-    (``status: unstable``; the same code and options stop the same way) is
-    kept, with the curves named in ``thin`` thinned to every ``every``-th
-    point, as the committed record ``docs/records/<problem>/<name>.json``
-    (its summary numbers are from the full series). Study cases take hours each, more
-    than one session of this machine, and the outputs of a session do not
-    outlive it; the records let the study's table and summary figures
-    gather cases run in different sessions. Each record names the code that
-    made it (``code_version``). Returns ``(results, source)`` with source
+    (``status: unstable``; the same code and options stop the same way)
+    is kept, with the curves named in ``thin`` thinned to every
+    ``every``-th point, as the committed record
+    ``docs/records/<problem>/<name>.json`` (its summary numbers are from
+    the full series). Study cases take hours each, more than one session
+    of this machine, and the outputs of a session do not outlive it; the
+    records let the study's table and summary figures gather cases run in
+    different sessions. Each record names the code that made it
+    (``code_version``). Returns ``(results, source)`` with source
     'run' or 'record', or ``(None, None)`` when the case has neither. A
     run or record made with options other than the case's ``opts`` (the
     study's design changed since), or by code older than the commit
@@ -241,10 +242,14 @@ class CaseTask(PySPHTask):
         elif self.record is not None and os.path.exists(self.record):
             with open(self.record) as f:
                 res = json.load(f)
+            made = res.get('code_version')
+            # A stop counts, as a stopped run's results do, only with the
+            # code of now or code since the case's last model change.
+            model = made_with_model(res, self.since) \
+                if self.since is not None else (
+                    res.get('status') == 'completed' or made == git_version())
             if res.get('status') in ('completed', 'unstable') and \
-                    same_options(res, self.options) and (
-                        self.since is None or
-                        made_with_model(res, self.since)):
+                    same_options(res, self.options) and model:
                 print('automate: %s has a record (%s%s); not run again '
                       'unless the record is removed.'
                       % (self.output_dir, self.record,

@@ -134,7 +134,7 @@ class StirredTankMixing(StirredTankApplication):
         require_choice('--stirrer', o.stirrer, ('paddle', 'impeller'))
         require_positive('--size-ratio', o.size_ratio)
         # The paddle clear of the wall, and of the left column's lower
-        # block (from 9 D - 1.5 pitch - D / 2, about 7.2 D) at its start.
+        # block (from 9 D - pitch - D / 2, about 7.2 D) at its start.
         if not 1.0 <= o.paddle_turn <= 6.0:
             raise ValueError('--paddle-turn must be from 1 (the paddle\'s '
                              'face half a D from the wall) to 6 (clear of '
@@ -223,23 +223,24 @@ class StirredTankMixing(StirredTankApplication):
                                       ramp=1.0)
         return inside, centre, motion, boxes
 
-    def clearance_at_the_turns(self):
-        """Distance from the paddle's face at its turns to the end wall."""
+    def clearances_at_the_turns(self):
+        """Distance from the paddle's face to the wall at its left turn (its
+        start, moved onto the lattice) and at its right turn."""
         _, centre, motion, boxes = self.stirrer_shape()
         (lo, hi), = boxes
         turn = centre[0] + motion.direction * motion.length
-        return WIDTH - (turn + 0.5 * (hi[0] - lo[0]))
+        return lo[0], WIDTH - (turn + 0.5 * (hi[0] - lo[0]))
 
     def squeeze_at_the_turns(self):
         """How deep the worst row of disks that can form between the
-        paddle's face at its turns and the end wall is pressed beyond the
+        paddle's face at either turn and the wall is pressed beyond the
         contact gap, over the radius there, and that row's radii (the
         prescribed paddle squeezes such a row whatever the force;
         materials.worst_squeezed_row)."""
-        return worst_squeezed_row(set(self.radii()),
-                                  self.clearance_at_the_turns(), self.dx,
-                                  Material(**self.PARTICLE),
-                                  Material(**self.WALL))
+        return max(worst_squeezed_row(set(self.radii()), clearance, self.dx,
+                                      Material(**self.PARTICLE),
+                                      Material(**self.WALL))
+                   for clearance in self.clearances_at_the_turns())
 
     def create_particles(self):
         o, dx = self.options, self.dx

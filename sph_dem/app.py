@@ -174,7 +174,9 @@ class SPHDEMApplication(Application):
         if self.options.resume:
             data = read_checkpoint(self.checkpoint_file)
             check_same_options(data['parameters'], self.parameters(),
-                               self.RESUME_FREE_OPTIONS)
+                               self.RESUME_FREE_OPTIONS,
+                               defaults={k: self.arg_parse.get_default(k)
+                                         for k in self.parameters()})
             if 'scheme' in data:    # older checkpoints do not hold it
                 check_same_options(data['scheme'], self.scheme_settings())
             restore_checkpoint(data, self.solver, self.particles,

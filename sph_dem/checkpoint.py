@@ -119,9 +119,12 @@ def read_checkpoint(path):
             'start the run without --resume.' % (path, exc)) from exc
 
 
-def check_same_options(saved, now, free=()):
+def check_same_options(saved, now, free=(), defaults=None):
     """Refuse to resume with options (JSON-friendly ``{name: value}``) that
-    differ from those the run started with, except those in ``free``."""
+    differ from those the run started with, except those in ``free``. An
+    option the run did not have (the example gained it since) counts as its
+    value in ``defaults``, what a run without it computes."""
+    saved = dict(defaults or {}, **saved)
     changed = sorted(k for k in set(saved) | set(now) if k not in free and
                      saved.get(k) != now.get(k))
     if changed:

@@ -106,25 +106,39 @@ def squeezed_row(radii, clearance, gap, particle, wall):
     return F, [(F / k) ** (2.0 / 3.0) for k in stiffness]
 
 
-def worst_squeezed_row(sizes, clearance, gap, particle, wall):
+def _orderings(radii):
+    """Each distinct ordering of the multiset ``radii`` once."""
+    if len(radii) <= 1:
+        yield tuple(radii)
+        return
+    for first in sorted(set(radii)):
+        rest = list(radii)
+        rest.remove(first)
+        for tail in _orderings(rest):
+            yield (first,) + tail
+
+
+def worst_squeezed_row(sizes, clearance, gap, particle, wall, max_row=6):
     """The row of disks (or spheres) of radii among ``sizes``, in any order,
     that a :func:`squeezed_row` between walls ``clearance`` apart presses
-    deepest beyond the contact ``gap``, among the rows that fit there with
-    their disks touching: a longer row cannot form, it is pushed apart
+    deepest beyond the contact ``gap``, among the rows of up to ``max_row``
+    disks that fit there with their disks touching (to round-off: a row
+    that just fits counts): a longer row cannot form, it is pushed apart
     sideways as the walls close.
 
     Returns ``(overlap, radii)``: the deepest contact's depth beyond the
     gap over the smaller radius at that contact (negative while the
     surfaces are apart; ``-1`` when no row is pressed at all), and that
     row's radii, wall first."""
-    from itertools import combinations_with_replacement, permutations
+    from itertools import combinations_with_replacement
+    fits = clearance * (1.0 + 1e-9)
     worst, row = -1.0, ()
     n = 1
-    while 2.0 * n * min(sizes) <= clearance:
+    while n <= max_row and 2.0 * n * min(sizes) <= fits:
         for combo in combinations_with_replacement(sorted(sizes), n):
-            if 2.0 * sum(combo) > clearance:
+            if 2.0 * sum(combo) > fits:
                 continue
-            for radii in set(permutations(combo)):
+            for radii in _orderings(combo):
                 F, depths = squeezed_row(radii, clearance, gap, particle,
                                          wall)
                 if F == 0.0:

@@ -122,6 +122,14 @@ def test_resume_with_other_options_is_refused_by_name():
                        {'speed': 3.0, 'quiet': True}, free=('quiet',))
     with pytest.raises(ValueError, match=r'speed=3\.0 \(now 5\.0\)'):
         check_same_options({'speed': 3.0}, {'speed': 5.0})
+    # An option the example gained after the run started counts as its
+    # default: resuming with the default goes on, with another value not.
+    defaults = {'speed': 1.0, 'paddle_turn': 3.0}
+    check_same_options({'speed': 3.0}, {'speed': 3.0, 'paddle_turn': 3.0},
+                       defaults=defaults)
+    with pytest.raises(ValueError, match=r'paddle_turn=3\.0 \(now 3\.3\)'):
+        check_same_options({'speed': 3.0}, {'speed': 3.0, 'paddle_turn': 3.3},
+                           defaults=defaults)
 
 
 @pytest.mark.slow

@@ -1,6 +1,7 @@
-"""Study records (``automate.record_or_results``): a completed case's
-results are kept, thinned, in ``docs/records`` and read back when the run's
-outputs are gone (another session, another machine)."""
+"""Study records (``automate.record_or_results``): the results of a case
+that completed or stopped on a check are kept, thinned, in ``docs/records``
+and read back when the run's outputs are gone (another session, another
+machine)."""
 
 import json
 import os
@@ -169,6 +170,11 @@ def test_a_case_stopped_on_a_check_is_recorded_and_not_run_again(
     task.options, task.record = opts, str(record)
     assert task._is_done()
     task.options = dict(opts, speed=3.0)
+    assert not task._is_done()
+    # A stop made by other code counts only where the problem names the
+    # model change it must be newer than (``since``), as for a stopped run.
+    record.write_text(json.dumps(dict(stop, code_version='abc1234')))
+    task.options = opts
     assert not task._is_done()
     checkpoint_only = tmp_path / 'checkpoint_only'
     checkpoint_only.mkdir()

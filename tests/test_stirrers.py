@@ -187,7 +187,9 @@ def test_paddle_turn_squeezes_two_large_disks_beyond_the_overlap_bound():
                                   paddle_turn=3.0)
     D = module.D
     app.dx = dx = D / 5
-    clearance = app.clearance_at_the_turns()
+    start, clearance = app.clearances_at_the_turns()
+    # The start's face moved onto the lattice, 0.011 m further from its wall.
+    assert start == pytest.approx(0.286)
     assert clearance == pytest.approx(2.5 * D)
     disk, wall = Material(**app.PARTICLE), Material(**app.WALL)
     F, depths = squeezed_row([0.5 * D] * 2, clearance, dx, disk, wall)
@@ -205,29 +207,28 @@ def test_paddle_turn_squeezes_two_large_disks_beyond_the_overlap_bound():
     assert squeeze == pytest.approx(0.081, abs=1e-3) and row == (R, R)
     app.options.size_ratio = 1.0
     assert app.squeeze_at_the_turns()[0] < 0.0
-    # Turning 4 D from the walls leaves 3.5 D, room for two large disks and
-    # their three gaps (0.330 m). But a row of three, one small and two
-    # large, fits there touching (0.374 m) and is pressed 7 % of the small
-    # radius beyond its gaps (docs/stirred_tank.md); three large do not fit
-    # touching (0.396 m).
+    # Turning 4 D from the walls leaves 3.5 D at the right turn, room for
+    # two large disks and their three gaps (0.330 m). But a row of three,
+    # one small and two large, fits there touching (0.374 m) and is pressed
+    # 7 % of the small radius beyond its gaps; at the start's end, 0.396 m,
+    # three large just fit touching and are pressed 11 % (docs).
     app.options.paddle_turn, app.options.size_ratio = 4.0, 1.2
-    clearance = app.clearance_at_the_turns()
+    start, clearance = app.clearances_at_the_turns()
+    assert start == pytest.approx(0.396)
     assert clearance == pytest.approx(3.5 * D)
     assert squeezed_row([R, R], clearance, dx, disk, wall)[0] == 0.0
     F, depths = squeezed_row([0.5 * D, R, R], clearance, dx, disk, wall)
     assert F == pytest.approx(507e3, rel=2e-3)
     assert (max(depths) - dx) / (0.5 * D) == pytest.approx(0.070, abs=1e-3)
     squeeze, row = app.squeeze_at_the_turns()
-    assert squeeze == pytest.approx(0.070, abs=1e-3)
-    assert sorted(row) == [0.5 * D, R, R]
+    assert squeeze == pytest.approx(0.110, abs=1e-3) and row == (R, R, R)
     # At 3.3 D (0.308 m from face to wall at both ends) three disks do not
     # fit touching (0.33 m), and two large ones are pressed to 147 kN/m,
     # their surfaces still 17 % of R apart.
     app.options.paddle_turn = 3.3
-    clearance = app.clearance_at_the_turns()
+    start, clearance = app.clearances_at_the_turns()
     assert clearance == pytest.approx(0.308) and 3 * D > clearance
-    (lo, _), = app.stirrer_shape()[3]
-    assert lo[0] == pytest.approx(0.308)
+    assert start == pytest.approx(0.308)
     F, depths = squeezed_row([R, R], clearance, dx, disk, wall)
     assert F == pytest.approx(146.5e3, rel=2e-3)
     assert (dx - depths[1]) / R == pytest.approx(0.167, abs=1e-3)
