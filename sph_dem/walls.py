@@ -107,6 +107,17 @@ class BoundaryRepulsion(Equation):
     first wall layer's line at 2.8 s. The stiffness
     :math:`2c_0^2/r_0^2` keeps it stable at the acoustic time step.
     :class:`sph_dem.coupling.FluidForceOnBody` gives bodies its reaction.
+
+    Its potential per wall particle is :math:`(c_0^2/3)(1 - r/r_0)^3`, so
+    the barrier is finite: a fluid particle that crosses the first wall
+    layer midway between two members, where their pushes lie along the
+    wall, climbs :math:`2 (c_0^2/3)(1 - \Delta x/2r_0)^3`, that is
+    :math:`0.025\,c_0^2` at :math:`r_0` = 0.75 spacings. Fluid in
+    stronger tension can cross. After a slam in the stirred tank at
+    :math:`c_0` = 41.6 m/s a particle at -249 kPa, :math:`0.14\,c_0^2`
+    in :math:`p/\rho`, crossed the right wall so. With :math:`r_0` = one
+    spacing (``repulsion=0.833`` at h = 1.2 dx) the barrier is
+    :math:`0.083\,c_0^2`, and the same step passed (docs/stirred_tank.md).
     """
 
     def __init__(self, dest, sources, c0, r0):

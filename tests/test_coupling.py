@@ -120,6 +120,28 @@ def test_fluid_force_on_body_by_hand(evaluated):
                                rtol=1e-10)
 
 
+def test_boundary_repulsion_barrier_between_two_wall_particles():
+    # Fluid particles on the normal through the midpoint of two wall
+    # particles dx apart; BoundaryRepulsion only reads the wall, so each
+    # feels it alone. The work of the push from outside its range to the
+    # wall particles' line is the barrier of the docstring.
+    dx, r0 = 0.1, 0.075
+    depth = np.linspace(0.0, r0, 2001)
+    wall = get_particle_array(name='wall', x=[-0.5 * dx, 0.5 * dx],
+                              y=[0.0, 0.0], h=np.full(2, H), m=np.ones(2))
+    fluid = get_particle_array(name='fluid', x=np.zeros_like(depth),
+                               y=depth, h=np.full(depth.size, H),
+                               m=np.ones(depth.size))
+    SPHEvaluator([fluid, wall], [Group([BoundaryRepulsion(
+        'fluid', ['wall'], c0=C0, r0=r0)])], dim=2,
+        kernel=KERNEL).evaluate()
+    np.testing.assert_allclose(fluid.au, 0.0, atol=1e-9)
+    work = np.trapezoid(fluid.av, depth)
+    barrier = 2 * C0 ** 2 / 3 * (1 - 0.5 * dx / r0) ** 3
+    assert barrier == pytest.approx(0.0247 * C0 ** 2, rel=1e-3)
+    assert work == pytest.approx(barrier, rel=1e-5)
+
+
 def test_surface_repulsion_pushes_only_fluid_inside_the_surface_by_hand():
     # Two outer members with their surface normals and depths, and one
     # deeper member without them, which never pushes. The body moves down.
