@@ -127,11 +127,10 @@ def test_boundary_repulsion_barrier_between_two_wall_particles():
     # wall particles' line is the barrier of the docstring.
     dx, r0 = 0.1, 0.075
     depth = np.linspace(0.0, r0, 2001)
-    wall = get_particle_array(name='wall', x=[-0.5 * dx, 0.5 * dx],
-                              y=[0.0, 0.0], h=np.full(2, H), m=np.ones(2))
-    fluid = get_particle_array(name='fluid', x=np.zeros_like(depth),
-                               y=depth, h=np.full(depth.size, H),
-                               m=np.ones(depth.size))
+    wall = _array('wall', dict(x=[-0.5 * dx, 0.5 * dx], y=[0.0, 0.0],
+                               m=[1.0, 1.0]), ())
+    fluid = _array('fluid', dict(x=np.zeros_like(depth), y=depth,
+                                 m=np.ones(depth.size)), ())
     SPHEvaluator([fluid, wall], [Group([BoundaryRepulsion(
         'fluid', ['wall'], c0=C0, r0=r0)])], dim=2,
         kernel=KERNEL).evaluate()
