@@ -735,12 +735,15 @@ class CylinderWaterEntry(ResumableProblem):
 class ExampleRuns(ResumableProblem):
     """Runs of one example with the given options; copies each run's
     figures into the problem's output directory and tabulates the named
-    errors of every run."""
+    errors of every run. With ``keep_records`` a run's results are kept
+    as its record (:func:`record_or_results`), which the table reads once
+    the run's outputs are gone (runs longer than a session)."""
     name = None
     script = None
     runs = {}
     figures = ()
     job = JOB
+    keep_records = False
 
     def get_name(self):
         return self.name
@@ -756,21 +759,30 @@ class ExampleRuns(ResumableProblem):
         self.make_output_dir()
         rows, keys = [], []
         for case in self.cases:
-            res = results(case)
+            name = os.path.basename(case.root)
+            if self.keep_records:
+                res, _ = record_or_results(self.get_name(), name, case)
+                if res is None:
+                    res = dict(status=not_run(case.input_path()), errors={},
+                               n_particles='', n_steps='', run_time_s=None)
+            else:
+                res = results(case)
             keys += [k for k in res['errors'] if k not in keys]
-            rows.append((os.path.basename(case.root), res))
+            rows.append((name, res))
             for fig in self.figures:
                 src = case.input_path(fig)
                 if os.path.exists(src):
                     shutil.copy(src, self.output_path(
                         '%s_%s' % (os.path.basename(case.root), fig)))
-        table = [[name, res['status'], res['n_particles'], res['n_steps'],
+        table = [[name, res['status'], short_version(res.get('code_version')),
+                  res['n_particles'], res['n_steps'],
+                  '' if res['run_time_s'] is None else
                   '%.0f' % res['run_time_s']] +
                  ['%.4g' % res['errors'][k] if res['errors'].get(k) is not
                   None else '' for k in keys] for name, res in rows]
         write_table(self.output_path('table.md'),
-                    ['case', 'status', 'particles', 'steps', 'run time [s]'] +
-                    keys, table)
+                    ['case', 'status', 'code', 'particles', 'steps',
+                     'run time [s]'] + keys, table)
 
 
 class SettlingCylinder(ExampleRuns):
@@ -854,6 +866,7 @@ class StirredTank3D(ExampleRuns):
     script = 'stirred_tank_3d.py'
     runs = {'impeller_d_dx_4': dict(openmp=None)}
     job = dict(n_core=2, n_thread=2)
+    keep_records = True
     figures = ('mixing.png', 'mixing.gif', 'snapshot_3.00s.png')
 
 

@@ -562,3 +562,33 @@ def test_study_runs_the_5_m_s_cases_on_both_cores(tmp_path, automate):
     assert one_thread['parameters']['openmp'] is False
     assert automate.same_options(one_thread,
                                  dict(study._runs())['paddle_rho_1050_v5'])
+
+
+def test_the_3d_tank_is_tabulated_from_its_record_once_its_outputs_go(
+        tmp_path, monkeypatch, automate):
+    """The 3D run outlasts a session: its problem keeps the run's results
+    as a record and tabulates the record where the outputs are gone; a case
+    with neither is listed as not run."""
+    monkeypatch.setattr(automate, 'RECORD_DIR', str(tmp_path / 'records'))
+    problem = automate.StirredTank3D(str(tmp_path / 'sims'),
+                                     str(tmp_path / 'out'))
+    problem.setup()
+    run = tmp_path / 'sims' / 'stirred_tank_3d' / 'impeller_d_dx_4'
+    table = tmp_path / 'out' / 'stirred_tank_3d' / 'table.md'
+    problem.run()
+    assert '| impeller_d_dx_4 | not run | ? |' in table.read_text()
+    run.mkdir(parents=True)
+    res = {'status': 'completed', 'code_version': 'abc1234', 'n_steps': 40,
+           'n_particles': 7, 'run_time_s': 12.0,
+           'errors': {'final_lacey_index': 0.25},
+           'curves': {'mixing': {'t': list(range(40))}}}
+    (run / 'results.json').write_text(json.dumps(res))
+    problem.run()
+    record = tmp_path / 'records' / 'stirred_tank_3d' / 'impeller_d_dx_4.json'
+    assert json.loads(record.read_text())['curves']['mixing']['t'] == \
+        [0, 10, 20, 30]
+    (run / 'results.json').unlink()
+    table.unlink()
+    problem.run()
+    assert table.read_text().splitlines()[2] == \
+        '| impeller_d_dx_4 | completed | abc1234 | 7 | 40 | 12 | 0.25 |'
