@@ -1096,15 +1096,15 @@ class StirredTankStudy(ResumableProblem):
 
 class StirredTankResolution(ResumableProblem):
     """Resolution study of the stirred tank: the study's paddle case at 3 m/s,
-    density 1050, closed tank (``paddle_rho_1050_v3``) at D/dx = 4 to 8, to
-    2 s: the columns' entry (0.4-1 s) and the paddle's first stroke (from 1
+    density 1050, closed tank (``paddle_rho_1050_v3``) at D/dx = 4 to 8 and
+    10, to 2 s: the columns' entry (0.4-1 s) and the paddle's first stroke (from 1
     s). The disks' mean height, the paddle's power and the Lacey index
     against time; a table of them at chosen times, with the observed order
     and extrapolated value where the three finest resolutions give one
     (:func:`sph_dem.analysis.observed_order`). Each run is kept whole as a
     record (``docs/records/stirred_tank_resolution/``): 2 s of series are
     small."""
-    resolutions = (4, 5, 6, 7, 8)
+    resolutions = (4, 5, 6, 7, 8, 10)
     # The study's form of the safeguard when these ran; the example's
     # default is now the surface form (StirredTankSafeguard runs it).
     case = dict(stirrer='paddle', speed=3, density=1050, lid=None,
