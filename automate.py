@@ -870,6 +870,49 @@ class StirredTank3D(ExampleRuns):
     figures = ('mixing.png', 'mixing.gif', 'snapshot_3.00s.png')
 
 
+class WallSafeguardRange(ResumableProblem):
+    """The validation cases whose fluid meets walls or bodies, each run with
+    the default range of the no-penetration safeguard (0.625 h) and with
+    4/3 of it (``--repulsion 0.833``: 1.0 dx at h = 1.2 dx, the range the
+    3.3 D paddle-turn trial needed, docs/stirred_tank.md): ``table.md``
+    lists each run's named errors side by side, with the change."""
+    cases_run = {'poiseuille_dx_60': ('poiseuille.py', dict(dx=1.0 / 60)),
+                 'hydrostatic_H_by_dx_40': ('hydrostatic_tank.py',
+                                            dict(dx=1.0 / 40)),
+                 'cylinder_rho_500_d_dx_20': ('cylinder_water_entry.py',
+                                              dict(density=500, d_dx=20)),
+                 'wedge_free_dx_10mm': ('wedge_entry.py',
+                                        dict(mode='free', dx=0.01))}
+    ranges = {'default': {}, 'range_4_3': dict(repulsion=0.833)}
+
+    def get_name(self):
+        return 'wall_safeguard_range'
+
+    def setup(self):
+        self.cases = [Simulation(self.input_path('%s_%s' % (name, r)),
+                                 PY + script, job_info=JOB, **opts, **extra)
+                      for name, (script, opts) in self.cases_run.items()
+                      for r, extra in self.ranges.items()]
+
+    def run(self):
+        self.make_output_dir()
+        rows = []
+        pairs = zip(self.cases[::2], self.cases[1::2])
+        for name, cases in zip(self.cases_run, pairs):
+            base, wide = (results(case) for case in cases)
+            for key, value in base['errors'].items():
+                other = wide['errors'].get(key)
+                if not isinstance(value, (int, float)) or other is None:
+                    continue
+                rows.append([name, key, '%.4g' % value, '%.4g' % other,
+                             '%+.3g' % (other - value)])
+            rows.append([name, 'run time [s]', '%.0f' % base['run_time_s'],
+                         '%.0f' % wide['run_time_s'], ''])
+        write_table(self.output_path('table.md'),
+                    ['case', 'named error', 'default range (0.625 h)',
+                     'range x 4/3 (0.833 h)', 'change'], rows)
+
+
 def add_final_point(final, name, speed, res):
     """Adds a completed study case's last-quarter means and their s.d. over
     the last quarter of the Lacey, segregation and layering indices and the
@@ -1451,7 +1494,8 @@ PROBLEMS = [PoiseuilleProfile, PoiseuilleErrorVsRunTime, HydrostaticPressure,
             DEMStability, CylinderWaterEntry, SettlingCylinder,
             TwoParticlesSettling, WedgeEntry, FloatingBody, CubeWaterEntry3D,
             CoupledExtremeCases, FastWaterEntry, StirredTankStudy,
-            StirredTankResolution, StirredTankSafeguard, StirredTank3D]
+            StirredTankResolution, StirredTankSafeguard, StirredTank3D,
+            WallSafeguardRange]
 
 SIMULATION_DIR, OUTPUT_DIR = 'outputs', os.path.join('manuscript', 'figures')
 

@@ -592,3 +592,27 @@ def test_the_3d_tank_is_tabulated_from_its_record_once_its_outputs_go(
     problem.run()
     assert table.read_text().splitlines()[2] == \
         '| impeller_d_dx_4 | completed | abc1234 | 7 | 40 | 12 | 0.25 |'
+
+
+def test_safeguard_range_check_sets_each_case_beside_its_wider_range(
+        tmp_path, automate):
+    """``WallSafeguardRange``: each validation case with the default range
+    of the safeguard and with 4/3 of it, its named errors side by side."""
+    problem = automate.WallSafeguardRange(str(tmp_path / 'sims'),
+                                          str(tmp_path / 'out'))
+    problem.setup()
+    assert len(problem.cases) == 2 * len(problem.cases_run)
+    assert all('--repulsion=0.833' in wide.command and
+               '--repulsion' not in base.command
+               for base, wide in zip(problem.cases[::2], problem.cases[1::2]))
+    for k, case in enumerate(problem.cases):
+        os.makedirs(case.input_path())
+        with open(case.input_path('results.json'), 'w') as f:
+            json.dump({'errors': {'linf': 0.5 + k % 2, 'label': 'x'},
+                       'run_time_s': 10.0 + k % 2}, f)
+    problem.run()
+    rows = (tmp_path / 'out' / 'wall_safeguard_range' /
+            'table.md').read_text().splitlines()
+    assert rows[2] == '| poiseuille_dx_60 | linf | 0.5 | 1.5 | +1 |'
+    assert rows[3] == '| poiseuille_dx_60 | run time [s] | 10 | 11 |  |'
+    assert len(rows) == 2 + 2 * len(problem.cases_run)
