@@ -773,7 +773,7 @@ class ExampleRuns(ResumableProblem):
                 src = case.input_path(fig)
                 if os.path.exists(src):
                     shutil.copy(src, self.output_path(
-                        '%s_%s' % (os.path.basename(case.root), fig)))
+                        '%s_%s' % (name, fig)))
         table = [[name, res['status'], short_version(res.get('code_version')),
                   res['n_particles'], res['n_steps'],
                   '' if res['run_time_s'] is None else
@@ -871,8 +871,8 @@ class StirredTank3D(ExampleRuns):
 
 
 class WallSafeguardRange(ResumableProblem):
-    """The validation cases whose fluid meets walls or bodies, each run with
-    the default range of the no-penetration safeguard (0.625 h) and with
+    """Four validation cases whose fluid meets walls or bodies, each run
+    with the default range of the no-penetration safeguard (0.625 h) and with
     4/3 of it (``--repulsion 0.833``: 1.0 dx at h = 1.2 dx, the range the
     3.3 D paddle-turn trial needed, docs/stirred_tank.md): ``table.md``
     lists each run's named errors side by side, with the change."""
@@ -1140,8 +1140,8 @@ class StirredTankStudy(ResumableProblem):
 class StirredTankResolution(ResumableProblem):
     """Resolution study of the stirred tank: the study's paddle case at 3 m/s,
     density 1050, closed tank (``paddle_rho_1050_v3``) at D/dx = 4 to 8 and
-    10, to 2 s: the columns' entry (0.4-1 s) and the paddle's first stroke (from 1
-    s). The disks' mean height, the paddle's power and the Lacey index
+    10, to 2 s: the columns' entry (0.4-1 s) and the paddle's first stroke
+    (from 1 s). The disks' mean height, the paddle's power and the Lacey index
     against time; a table of them at chosen times, with the observed order
     and extrapolated value where the three finest resolutions give one
     (:func:`sph_dem.analysis.observed_order`). Each run is kept whole as a
