@@ -889,17 +889,19 @@ class WallSafeguardRange(ResumableProblem):
         return 'wall_safeguard_range'
 
     def setup(self):
-        self.cases = [Simulation(self.input_path('%s_%s' % (name, r)),
-                                 PY + script, job_info=JOB, **opts, **extra)
-                      for name, (script, opts) in self.cases_run.items()
-                      for r, extra in self.ranges.items()]
+        # Each case's (default, 4/3) runs, in that order.
+        self.pairs = {name: [Simulation(self.input_path('%s_%s' % (name, r)),
+                                        PY + script, job_info=JOB, **opts,
+                                        **extra)
+                             for r, extra in self.ranges.items()]
+                      for name, (script, opts) in self.cases_run.items()}
+        self.cases = [case for pair in self.pairs.values() for case in pair]
 
     def run(self):
         self.make_output_dir()
         rows = []
-        pairs = zip(self.cases[::2], self.cases[1::2])
-        for name, cases in zip(self.cases_run, pairs):
-            base, wide = (results(case) for case in cases)
+        for name, pair in self.pairs.items():
+            base, wide = (results(case) for case in pair)
             for key, value in base['errors'].items():
                 other = wide['errors'].get(key)
                 if not isinstance(value, (int, float)) or other is None:
