@@ -1058,17 +1058,17 @@ class StirredTankStudy(ResumableProblem):
 
     @staticmethod
     def threads(opts):
-        """How a case with ``opts`` runs: a 5 m/s case (175,032 steps
-        against the slower speeds' 76,200, its sound speed being 100 m/s
-        instead of 41.6) on both cores with PySPH's OpenMP loops, the others
-        on one core each, two at a time. Two threads made the 2D step 1.57
-        times faster than one (``benchmarks/openmp_threads.py``,
-        docs/stirred_tank.md), which shortens a 5 m/s case towards the
-        length of a session here; two cases on one thread each get more
-        done in all, and suit the slower speeds. The threads change neither
-        the physics nor the outputs, so they are not among the options a
-        record must match."""
-        if opts['speed'] >= 5:
+        """How a case with ``opts`` runs: a case at the sound speed of
+        100 m/s, as every 5 m/s case (175,032 steps against the 76,200 of
+        the slower speeds' 41.6 m/s), on both cores with PySPH's OpenMP
+        loops, the others on one core each, two at a time. Two threads made
+        the 2D step 1.57 times faster than one (``benchmarks/
+        openmp_threads.py``, docs/stirred_tank.md), which shortens such a
+        case towards the length of a session here; two cases on one thread
+        each get more done in all, and suit the slower speeds. The threads
+        change neither the physics nor the outputs, so they are not among
+        the options a record must match."""
+        if opts.get('c0', 0) >= 100:
             return dict(job_info=dict(n_core=2, n_thread=2), openmp=None)
         return dict(job_info=JOB)
 
@@ -1137,6 +1137,112 @@ class StirredTankStudy(ResumableProblem):
                      'mean stirrer power from t = 0 [W/m]',
                      'max overlap / R', 'fluid volume change'],
                     rows)
+
+
+class PaddleTurn(ResumableProblem):
+    """The size ratio's paddle cases at 3 and 5 m/s, which the paper's
+    stroke stops on the overlap check (its turns press a row of two large
+    disks against the end wall), run with the paddle's centre turning 3.3 D
+    from each wall (``--paddle-turn 3.3``), which leaves room for any row
+    that can form there (docs/stirred_tank.md, "Paddle, size ratio 1.2,
+    5 m/s"). At 3 m/s the turn alone let a fluid particle through a wall
+    after a slam, so the 3 m/s case is run with either of the two raised
+    barriers of the no-penetration safeguard: its range at 1.0 dx
+    (``--repulsion 0.833``) or the 5 m/s cases' sound speed and viscosity
+    coefficient (c0 = 100 m/s, alpha = 0.0416). The 5 m/s case has that
+    sound speed already and runs with the study's settings but the turn.
+
+    ``table.md`` sets each beside the study's run of its case (the paper's
+    stroke): its status or stop, the study's last-quarter measures, the
+    stirrer's power and the checks; ``mixing_vs_time.png`` the mixing series
+    of the runs that completed. Each run is kept as a record
+    (``docs/records/paddle_turn/``). The study itself keeps the paper's
+    stroke: changing it would run every paddle case again."""
+    trials = {
+        'size_ratio_1.2_v3_turn_3.3_repulsion_0.833': (
+            'paddle_size_ratio_1.2_v3', dict(paddle_turn=3.3,
+                                             repulsion=0.833)),
+        'size_ratio_1.2_v3_turn_3.3_c0_100': (
+            'paddle_size_ratio_1.2_v3', dict(paddle_turn=3.3, c0=100,
+                                             alpha=0.0416)),
+        'size_ratio_1.2_v5_turn_3.3': (
+            'paddle_size_ratio_1.2_v5', dict(paddle_turn=3.3))}
+    since = StirredTankStudy.since
+
+    def get_name(self):
+        return 'paddle_turn'
+
+    def case_since(self, name):
+        return self.since
+
+    def setup(self):
+        self.study = StirredTankStudy(self.sim_dir, self.out_dir)
+        study_runs = dict(self.study._runs())
+        # Each trial's name and options, and the study's case it changes.
+        self.runs = [(name, dict(study_runs[case], **changes), case)
+                     for name, (case, changes) in self.trials.items()]
+        self.cases = [Simulation(self.input_path(name),
+                                 PY + 'stirred_tank_mixing.py',
+                                 **StirredTankStudy.threads(opts), **opts,
+                                 **resume_if_stopped(self.input_path(name)))
+                      for name, opts, _ in self.runs]
+
+    def add_row(self, rows, label, problem, name, case, opts):
+        """Appends to ``rows`` the row of run ``name`` of ``problem`` (from
+        its run or its record, :func:`record_or_results`) and returns its
+        results, or None where it has neither with ``opts``."""
+        res, source = record_or_results(problem, name, case, opts=opts,
+                                        since=self.since)
+        if res is None or source.startswith('outdated'):
+            rows.append([label, source or not_run(case.input_path())] +
+                        [''] * 12)
+            return None
+        head = [label, '%s (%s)' % (source, short_version(
+            res.get('code_version'))), res['status'],
+            '%.0f' % res['run_time_s'], '%.4g' % res['t_final']]
+        if res['status'] != 'completed':
+            rows.append(head + [''] * 8 + [res.get('message', '')])
+            return res
+        e = res['errors']
+        rows.append(head + [
+            '%.2f' % e['mean_lacey_last_quarter'],
+            '%.3f' % e['mean_lacey_relabelled_sd_last_quarter'],
+            '%.2f' % e['mean_layering_last_quarter'],
+            '%.2f' % e['final_suspended_fraction'],
+            '%.3f' % e['mean_resting_last_quarter'],
+            '%.0f' % e['mean_power_W'],
+            '%.2g' % e['largest_overlap_over_R'],
+            '%.2g' % e['fluid_volume_change_rel'], ''])
+        return res
+
+    def run(self):
+        self.make_output_dir()
+        rows, series, shown = [], [], set()
+        study, study_runs = self.study.get_name(), dict(self.study._runs())
+        for (name, opts, case_name), case in zip(self.runs, self.cases):
+            # The study's run of the case, once, above its first trial.
+            if case_name not in shown:
+                shown.add(case_name)
+                theirs = Simulation(os.path.join(self.sim_dir, study,
+                                                 case_name), '')
+                self.add_row(rows, "%s, the study's (3 D turn)" % case_name,
+                             study, case_name, theirs, study_runs[case_name])
+            res = self.add_row(rows, name, self.get_name(), name, case, opts)
+            if res is not None and res['status'] == 'completed':
+                series.append((name, res['curves']['mixing']))
+        plot_mixing_series(series, (('lacey', 'Lacey index'),
+                                    ('layering', 'layering'),
+                                    ('mean_up', "disks' mean height [m]"),
+                                    ('suspended', 'off the floor')),
+                           self.output_path('mixing_vs_time.png'), height=9)
+        write_table(self.output_path('table.md'),
+                    ['case', 'from (code)', 'status', 'run time [s]',
+                     'reached t [s]', 'Lacey, last quarter',
+                     'Lacey s.d. of random relabellings, last quarter',
+                     'layering, last quarter', 'off the floor at the end',
+                     'at rest, last quarter',
+                     'mean stirrer power from t = 0 [W/m]',
+                     'max overlap / R', 'fluid volume change', 'stop'], rows)
 
 
 class StirredTankResolution(ResumableProblem):
@@ -1497,7 +1603,7 @@ PROBLEMS = [PoiseuilleProfile, PoiseuilleErrorVsRunTime, HydrostaticPressure,
             TwoParticlesSettling, WedgeEntry, FloatingBody, CubeWaterEntry3D,
             CoupledExtremeCases, FastWaterEntry, StirredTankStudy,
             StirredTankResolution, StirredTankSafeguard, StirredTank3D,
-            WallSafeguardRange]
+            WallSafeguardRange, PaddleTurn]
 
 SIMULATION_DIR, OUTPUT_DIR = 'outputs', os.path.join('manuscript', 'figures')
 

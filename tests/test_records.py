@@ -616,3 +616,68 @@ def test_safeguard_range_check_sets_each_case_beside_its_wider_range(
     assert rows[2] == '| poiseuille_dx_60 | linf | 0.5 | 1.5 | +1 |'
     assert rows[3] == '| poiseuille_dx_60 | run time [s] | 10 | 11 |  |'
     assert len(rows) == 2 + 2 * len(problem.cases_run)
+
+
+def test_paddle_turn_trials_change_only_the_turn_and_the_barrier(
+        tmp_path, monkeypatch, automate):
+    """``PaddleTurn``: each trial is the study's size-ratio case with the
+    paddle turning 3.3 D from the walls, at 3 m/s also with a raised
+    barrier (the wider range, or c0 = 100 m/s on two cores as at 5 m/s);
+    its table puts the study's run of the case once, above its trials, and
+    a trial that stopped shows where."""
+    monkeypatch.setattr(automate, 'RECORD_DIR', str(tmp_path / 'records'))
+    problem = automate.PaddleTurn(str(tmp_path / 'sims'),
+                                  str(tmp_path / 'out'))
+    problem.setup()
+    study = dict(problem.study._runs())
+    changes = {name: {k: v for k, v in opts.items()
+                      if study[case].get(k, 'unset') != v}
+               for name, opts, case in problem.runs}
+    assert changes == {
+        'size_ratio_1.2_v3_turn_3.3_repulsion_0.833':
+            dict(paddle_turn=3.3, repulsion=0.833),
+        'size_ratio_1.2_v3_turn_3.3_c0_100':
+            dict(paddle_turn=3.3, c0=100, alpha=0.0416),
+        'size_ratio_1.2_v5_turn_3.3': dict(paddle_turn=3.3)}
+    two_cores = [case.name for case in problem.cases
+                 if case.job_info == dict(n_core=2, n_thread=2)]
+    since = problem.since
+    assert two_cores == ['size_ratio_1.2_v3_turn_3.3_c0_100',
+                         'size_ratio_1.2_v5_turn_3.3']
+    for (name, opts, _), case in zip(problem.runs, problem.cases):
+        os.makedirs(case.input_path())
+        stopped = name.endswith('_v5_turn_3.3')
+        res = {'status': 'unstable' if stopped else 'completed',
+               'message': 'overlap at t = 4 s', 'code_version': since,
+               'run_time_s': 100.0, 't_final': 4.0 if stopped else 11.0,
+               'parameters': dict(opts, lid=True),
+               'errors': {} if stopped else {
+                   'mean_lacey_last_quarter': 0.9,
+                   'mean_lacey_relabelled_sd_last_quarter': 0.17,
+                   'mean_layering_last_quarter': 0.5,
+                   'final_suspended_fraction': 0.94,
+                   'mean_resting_last_quarter': 0.01,
+                   'mean_power_W': 12600.0, 'largest_overlap_over_R': 0.0,
+                   'fluid_volume_change_rel': 0.0064},
+               'curves': {'mixing': {k: [0.0, 1.0] for k in (
+                   't', 'lacey', 'layering', 'mean_up', 'suspended')}}}
+        with open(case.input_path('results.json'), 'w') as f:
+            json.dump(res, f)
+    problem.run()
+    rows = [row.split(' | ') for row in (
+        tmp_path / 'out' / 'paddle_turn' / 'table.md').read_text()
+        .splitlines()[2:]]
+    assert [row[0].lstrip('| ') for row in rows] == [
+        "paddle_size_ratio_1.2_v3, the study's (3 D turn)",
+        'size_ratio_1.2_v3_turn_3.3_repulsion_0.833',
+        'size_ratio_1.2_v3_turn_3.3_c0_100',
+        "paddle_size_ratio_1.2_v5, the study's (3 D turn)",
+        'size_ratio_1.2_v5_turn_3.3']
+    assert rows[0][1] == 'not run'
+    assert rows[1][1:13] == ['run (%s)' % since[:7], 'completed', '100', '11',
+                             '0.90', '0.170', '0.50', '0.94', '0.010',
+                             '12600', '0', '0.0064']
+    assert rows[4][2:5] == ['unstable', '100', '4']
+    assert rows[4][-1] == 'overlap at t = 4 s |'
+    assert (tmp_path / 'records' / 'paddle_turn' /
+            'size_ratio_1.2_v5_turn_3.3.json').exists()
