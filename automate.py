@@ -1150,7 +1150,9 @@ class PaddleTurn(ResumableProblem):
     barriers of the no-penetration safeguard: its range at 1.0 dx
     (``--repulsion 0.833``) or the 5 m/s cases' sound speed and viscosity
     coefficient (c0 = 100 m/s, alpha = 0.0416). The 5 m/s case has that
-    sound speed already and runs with the study's settings but the turn.
+    sound speed already and runs with the study's settings but the turn;
+    so does the 1 m/s case, which completed with the paper's stroke, for
+    whether the slower speeds need the raised barrier at the 3.3 D turn.
 
     ``table.md`` sets each beside the study's run of its case (the paper's
     stroke): its status or stop, the study's last-quarter measures, the
@@ -1166,7 +1168,9 @@ class PaddleTurn(ResumableProblem):
             'paddle_size_ratio_1.2_v3', dict(paddle_turn=3.3, c0=100,
                                              alpha=0.0416)),
         'size_ratio_1.2_v5_turn_3.3': (
-            'paddle_size_ratio_1.2_v5', dict(paddle_turn=3.3))}
+            'paddle_size_ratio_1.2_v5', dict(paddle_turn=3.3)),
+        'size_ratio_1.2_v1_turn_3.3': (
+            'paddle_size_ratio_1.2_v1', dict(paddle_turn=3.3))}
     since = StirredTankStudy.since
 
     def get_name(self):

@@ -638,7 +638,8 @@ def test_paddle_turn_trials_change_only_the_turn_and_the_barrier(
             dict(paddle_turn=3.3, repulsion=0.833),
         'size_ratio_1.2_v3_turn_3.3_c0_100':
             dict(paddle_turn=3.3, c0=100, alpha=0.0416),
-        'size_ratio_1.2_v5_turn_3.3': dict(paddle_turn=3.3)}
+        'size_ratio_1.2_v5_turn_3.3': dict(paddle_turn=3.3),
+        'size_ratio_1.2_v1_turn_3.3': dict(paddle_turn=3.3)}
     two_cores = [case.name for case in problem.cases
                  if case.job_info == dict(n_core=2, n_thread=2)]
     since = problem.since
@@ -672,7 +673,9 @@ def test_paddle_turn_trials_change_only_the_turn_and_the_barrier(
         'size_ratio_1.2_v3_turn_3.3_repulsion_0.833',
         'size_ratio_1.2_v3_turn_3.3_c0_100',
         "paddle_size_ratio_1.2_v5, the study's (3 D turn)",
-        'size_ratio_1.2_v5_turn_3.3']
+        'size_ratio_1.2_v5_turn_3.3',
+        "paddle_size_ratio_1.2_v1, the study's (3 D turn)",
+        'size_ratio_1.2_v1_turn_3.3']
     assert rows[0][1] == 'not run'
     assert rows[1][1:13] == ['run (%s)' % since[:7], 'completed', '100', '11',
                              '0.90', '0.170', '0.50', '0.94', '0.010',
