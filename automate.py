@@ -959,6 +959,13 @@ def plot_final_points(final, population_sizes, path):
     plt.close(fig)
 
 
+# The panels of a figure that sets whole runs of the study's case beside
+# each other (PaddleTurn, StirredTankSafeguard.whole_run).
+WHOLE_RUN_PANELS = (('lacey', 'Lacey index'), ('layering', 'layering'),
+                    ('mean_up', "disks' mean height [m]"),
+                    ('suspended', 'off the floor'))
+
+
 def plot_mixing_series(series, panels, path, height):
     """Mixing series against time, one panel per (key, label) of
     ``panels``, a line per (name, series) of ``series``."""
@@ -1234,10 +1241,7 @@ class PaddleTurn(ResumableProblem):
             res = self.add_row(rows, name, self.get_name(), name, case, opts)
             if res is not None and res['status'] == 'completed':
                 series.append((name, res['curves']['mixing']))
-        plot_mixing_series(series, (('lacey', 'Lacey index'),
-                                    ('layering', 'layering'),
-                                    ('mean_up', "disks' mean height [m]"),
-                                    ('suspended', 'off the floor')),
+        plot_mixing_series(series, WHOLE_RUN_PANELS,
                            self.output_path('mixing_vs_time.png'), height=9)
         write_table(self.output_path('table.md'),
                     ['case', 'from (code)', 'status', 'run time [s]',
@@ -1592,10 +1596,7 @@ class StirredTankSafeguard(StirredTankResolution):
                      'off the floor at the end', 'at rest, last quarter',
                      'mean stirrer power from t = 0 [W/m]', 'max overlap / R',
                      'fluid volume change'], rows)
-        plot_mixing_series(series, (('lacey', 'Lacey index'),
-                                    ('layering', 'layering'),
-                                    ('mean_up', "disks' mean height [m]"),
-                                    ('suspended', 'off the floor')),
+        plot_mixing_series(series, WHOLE_RUN_PANELS,
                            self.output_path('whole_run.png'), height=9)
         self.proximity_points = proximity
         plot_final_points(proximity, self.study.population_sizes,
