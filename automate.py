@@ -964,6 +964,76 @@ def plot_final_points(final, population_sizes, path):
 WHOLE_RUN_PANELS = (('lacey', 'Lacey index'), ('layering', 'layering'),
                     ('mean_up', "disks' mean height [m]"),
                     ('suspended', 'off the floor'))
+# What the tables that set whole runs beside each other give of each run:
+# the last-quarter mean, with its spread and standard error.
+WHOLE_RUN_MEASURES = ('lacey', 'layering', 'mean_up', 'resting')
+WHOLE_RUN_HEADER = [
+    'case', 'from (code)', 'run time [s]',
+    'Lacey, last quarter (mean ± s.d. (s.e. of the mean))',
+    'Lacey s.d. of random relabellings, last quarter',
+    'layering, last quarter', 'mean height, last quarter [m]',
+    'off the floor at the end', 'at rest, last quarter',
+    'mean stirrer power from t = 0 [W/m]', 'max overlap / R',
+    'fluid volume change']
+
+
+def last_quarter(res, source):
+    """A completed study run's mixing series and, for each of
+    ``WHOLE_RUN_MEASURES``, its mean over the last quarter of the run (from
+    the full series where the results have it: a record's series are
+    thinned), its standard deviation there and the standard error of the
+    mean (:func:`sph_dem.analysis.time_mean_error`); the two spreads from
+    the series thinned to every tenth sample, a record's (``source``
+    'record') or a run's alike, so that they do not change when the outputs
+    are gone. Returns ``(series, {measure: (mean, s.d., s.e.)})``."""
+    from sph_dem.analysis import time_mean_error
+    m, e = res['curves']['mixing'], res['errors']
+    if source == 'run':
+        m = {k: v[::RECORD_EVERY] for k, v in m.items()}
+    t = np.asarray(m['t'])
+    last = t >= 0.75 * t[-1]
+    quarter = {}
+    for key in WHOLE_RUN_MEASURES:
+        values = np.asarray(m[key])[last]
+        quarter[key] = (e.get('mean_%s_last_quarter' % key, values.mean()),
+                        values.std(), time_mean_error(values))
+    return m, quarter
+
+
+def whole_run_row(label, source, res, quarter):
+    """A table row (``WHOLE_RUN_HEADER``) of completed run ``res``, its
+    last-quarter measures ``quarter`` (:func:`last_quarter`)."""
+    e = res['errors']
+    chance = e.get('mean_lacey_relabelled_sd_last_quarter')
+    shown = {k: '%.2f ± %.2f (%.2f)' % v for k, v in quarter.items()}
+    return [label, '%s (%s)' % (source, short_version(res['code_version'])),
+            '%.0f' % res['run_time_s'], shown['lacey'],
+            '–' if chance is None else '%.3f' % chance, shown['layering'],
+            shown['mean_up'], '%.2f' % e['final_suspended_fraction'],
+            shown['resting'], '%.0f' % e['mean_power_W'],
+            '%.2g' % e['largest_overlap_over_R'],
+            '%.2g' % e['fluid_volume_change_rel']]
+
+
+def difference_row(label, first, second, chance_sd):
+    """A table row (``WHOLE_RUN_HEADER``) of the differences, ``second``
+    less ``first``, of two runs' last-quarter means (:func:`last_quarter`),
+    each in the two standard errors combined and, for a measure that
+    ``chance_sd`` gives, in what chance alone spreads it by. A settled bed
+    barely moves over the last quarter, so its standard errors count only
+    its shaking, not how another run's bed could lie."""
+    def difference(key):
+        d = second[key][0] - first[key][0]
+        se = np.hypot(first[key][2], second[key][2])
+        # A series that does not move has no standard error: only the
+        # rounding of its mean (1e-16) is left.
+        spreads = ['%+.1f s.e.' % (d / se)] if se > 1e-12 else []
+        if chance_sd.get(key):
+            spreads.append('%+.1f chance s.d.' % (d / chance_sd[key]))
+        return '%+.2f (%s)' % (d, ', '.join(spreads)) if spreads \
+            else '%+.2f' % d
+    return [label, '', '', difference('lacey'), '', difference('layering'),
+            difference('mean_up'), '', difference('resting'), '', '', '']
 
 
 def plot_mixing_series(series, panels, path, height):
@@ -1055,6 +1125,17 @@ class StirredTankStudy(ResumableProblem):
                     yield '%s_%s_v%d' % (stirrer, pop, v), dict(
                         stirrer=stirrer, speed=v, **opts, **lid, **fast,
                         body_guard='surface')
+
+    def chance_sd(self, *runs):
+        """What chance alone spreads a difference of two of the study's
+        runs by (:func:`difference_row`): for the Lacey index the mean of
+        the runs' relabelling s.d. (the runs that give one), for the
+        layering index its exact s.d. over random relabellings."""
+        lacey = [res['errors']['mean_lacey_relabelled_sd_last_quarter']
+                 for res in runs if 'mean_lacey_relabelled_sd_last_quarter'
+                 in res['errors']]
+        return dict(lacey=np.mean(lacey) if lacey else None,
+                    layering=layering_chance_sd(*self.population_sizes))
 
     def setup(self):
         self.cases = [Simulation(self.input_path(name),
@@ -1497,23 +1578,11 @@ class StirredTankSafeguard(StirredTankResolution):
 
     def whole_run(self):
         """``whole_run.md`` and ``whole_run.png``: each whole run
-        with the proximity and the surface form. The last-quarter means of
-        the Lacey and layering indices, the mean height and the fraction at
-        rest are given with their spread over the last quarter and the
-        standard error of the mean (:func:`sph_dem.analysis.
-        time_mean_error`, both from the series thinned to every tenth
-        sample, a record's or a run's alike), and a pair's difference in
-        those standard errors, combined. The Lacey and layering differences
-        are also given in what chance alone spreads them by (the runs'
-        relabelling s.d. of the Lacey index, the layering index's exact
-        one): a settled bed barely moves over the last quarter, so its
-        standard errors count only its shaking, not how another run's bed
-        could lie."""
-        from sph_dem.analysis import time_mean_error
+        with the proximity and the surface form, its last-quarter measures
+        (:func:`last_quarter`, :func:`whole_run_row`) and a pair's
+        difference (:func:`difference_row`)."""
         study = self.study.get_name()
-        compared = ('lacey', 'layering', 'mean_up', 'resting')
         rows, series, proximity = [], [], {}
-        layering_sd = layering_chance_sd(*self.study.population_sizes)
         cases = self.cases[len(self.resolutions):]
         for (name, opts, own_name, own_opts, own_label), own in zip(
                 self.whole, cases):
@@ -1533,74 +1602,127 @@ class StirredTankSafeguard(StirredTankResolution):
                                  if res else not_run(case.input_path())] +
                                 [''] * 10)
                     continue
-                m, e = res['curves']['mixing'], res['errors']
-                if source == 'run':
-                    # As its record will be: the spreads and standard
-                    # errors do not change when the outputs are gone.
-                    m = {k: v[::RECORD_EVERY] for k, v in m.items()}
-                t = np.asarray(m['t'])
-                last = t >= 0.75 * t[-1]
-                # Each: mean (from the full series where the results have
-                # it: a record's series are thinned), s.d., standard error.
-                quarter = {}
-                for key in compared:
-                    values = np.asarray(m[key])[last]
-                    quarter[key] = (e.get('mean_%s_last_quarter' % key,
-                                          values.mean()), values.std(),
-                                    time_mean_error(values))
-                chance = e.get('mean_lacey_relabelled_sd_last_quarter')
-                means.append((label, m, quarter, chance))
+                m, quarter = last_quarter(res, source)
+                means.append((label, m, quarter, res))
                 if case_opts.get('body_guard') == 'proximity':
                     add_final_point(proximity, name, opts['speed'], res)
-                shown = {k: '%.2f ± %.2f (%.2f)' % v
-                         for k, v in quarter.items()}
-                rows.append([
-                    label, '%s (%s)' % (source,
-                                        short_version(res['code_version'])),
-                    '%.0f' % res['run_time_s'], shown['lacey'],
-                    '–' if chance is None else '%.3f' % chance,
-                    shown['layering'], shown['mean_up'],
-                    '%.2f' % e['final_suspended_fraction'],
-                    shown['resting'], '%.0f' % e['mean_power_W'],
-                    '%.2g' % e['largest_overlap_over_R'],
-                    '%.2g' % e['fluid_volume_change_rel']])
+                rows.append(whole_run_row(label, source, res, quarter))
             if len(means) == 2:
                 # The figure: the pairs that both completed (the study's run
                 # of the control's case once).
                 series += [(label, m) for label, m, _, _ in means
                            if label not in dict(series)]
-                first, second = [quarter for _, _, quarter, _ in means]
-                lacey_chance = [c for *_, c in means if c is not None]
-                chance_sd = {
-                    'lacey': np.mean(lacey_chance) if lacey_chance else None,
-                    'layering': layering_sd}
-
-                def difference(key):
-                    d = second[key][0] - first[key][0]
-                    se = np.hypot(first[key][2], second[key][2])
-                    spreads = ['%+.1f s.e.' % (d / se)] if se > 0 else []
-                    if chance_sd.get(key):
-                        spreads.append('%+.1f chance s.d.' %
-                                       (d / chance_sd[key]))
-                    return '%+.2f (%s)' % (d, ', '.join(spreads)) \
-                        if spreads else '%+.2f' % d
-                rows.append(['%s, surface − %s' % (name, own_label), '', '',
-                             difference('lacey'), '', difference('layering'),
-                             difference('mean_up'), '',
-                             difference('resting'), '', '', ''])
-        write_table(self.output_path('whole_run.md'),
-                    ['case, safeguard', 'from (code)', 'run time [s]',
-                     'Lacey, last quarter (mean ± s.d. (s.e. of the mean))',
-                     'Lacey s.d. of random relabellings, last quarter',
-                     'layering, last quarter', 'mean height, last quarter [m]',
-                     'off the floor at the end', 'at rest, last quarter',
-                     'mean stirrer power from t = 0 [W/m]', 'max overlap / R',
-                     'fluid volume change'], rows)
+                (_, _, first, res_a), (_, _, second, res_b) = means
+                rows.append(difference_row(
+                    '%s, surface − %s' % (name, own_label), first, second,
+                    self.study.chance_sd(res_a, res_b)))
+        write_table(self.output_path('whole_run.md'), WHOLE_RUN_HEADER, rows)
         plot_mixing_series(series, WHOLE_RUN_PANELS,
                            self.output_path('whole_run.png'), height=9)
         self.proximity_points = proximity
         plot_final_points(proximity, self.study.population_sizes,
                           self.output_path('proximity_vs_speed.png'))
+
+class StudyResolution(ResumableProblem):
+    """Whether the study's comparison of densities holds at other
+    resolutions: the paddle at 1 m/s with disks of density 1050, which the
+    stirred water keeps off the floor, and 2500, which settle into a bed
+    (``compared``), run to 11 s at D/dx = 4 and 6 with the study's options
+    otherwise, beside the study's runs (D/dx = 5). ``table.md`` gives each
+    run's last-quarter measures (:func:`last_quarter`), each run's change
+    from the study's run of its case, and the density's effect (2500 less
+    1050) at each resolution, each in standard errors and chance spreads
+    (:func:`difference_row`); ``mixing_vs_time.png`` their mixing series.
+    :class:`StirredTankResolution` runs a 3 m/s case to 2 s at D/dx = 4 to
+    10; this problem runs whole cases, at the cost of resolutions near the
+    study's (a 1 m/s case at D/dx = 6 takes about 1.6 times the study run's
+    time, at D/dx = 7 about 2.6 times). Each run is kept as a record
+    (``docs/records/study_resolution/``)."""
+    compared = ('paddle_rho_1050_v1', 'paddle_rho_2500_v1')
+    resolutions = (4, 6)
+    since = StirredTankStudy.since
+    panels = (('lacey', 'Lacey index'),
+              ('mean_up', "disks' mean height [m]"),
+              ('suspended', 'off the floor'), ('resting', 'at rest'))
+
+    def get_name(self):
+        return 'study_resolution'
+
+    def case_since(self, name):
+        return self.since
+
+    def setup(self):
+        self.study = StirredTankStudy(self.sim_dir, self.out_dir)
+        study_runs = dict(self.study._runs())
+        # Each run's name and options, and the study's case it runs again.
+        self.runs = [('%s_d_dx_%d' % (name, n),
+                      dict(study_runs[name], d_dx=n), name)
+                     for name in self.compared for n in self.resolutions]
+        self.cases = [Simulation(self.input_path(own),
+                                 PY + 'stirred_tank_mixing.py', job_info=JOB,
+                                 **opts, **resume_if_stopped(
+                                     self.input_path(own)))
+                      for own, opts, _ in self.runs]
+
+    def run(self):
+        self.make_output_dir()
+        study, study_runs = self.study.get_name(), dict(self.study._runs())
+        rows, series = [], []
+        # The completed runs' (last-quarter measures, results), by case
+        # and resolution.
+        done = {}
+        for name in self.compared:
+            theirs = Simulation(os.path.join(self.sim_dir, study, name), '')
+            runs = [(study, name, theirs, study_runs[name], None,
+                     "%s, the study's" % name)] + [
+                (self.get_name(), own, case, opts, opts['d_dx'], own)
+                for (own, opts, case_name), case in zip(self.runs, self.cases)
+                if case_name == name]
+            study_d_dx = None
+            for problem, run_name, case, opts, d_dx, label in runs:
+                res, source = record_or_results(problem, run_name, case,
+                                                opts=opts, since=self.since)
+                if res is None or res['status'] != 'completed' or \
+                        source.startswith('outdated'):
+                    rows.append([label, '%s, %s' % (source, res['status'])
+                                 if res else not_run(case.input_path()),
+                                 d_dx or ''] + [''] * 12)
+                    continue
+                m, quarter = last_quarter(res, source)
+                d_dx = res['parameters']['d_dx']
+                done[name, d_dx] = quarter, res
+                if problem == study:
+                    study_d_dx = d_dx
+                series.append(('%s, D/dx = %g' % (name, d_dx), m))
+                row = whole_run_row(label, source, res, quarter)
+                rows.append(row[:2] + ['%g' % d_dx, res['n_particles'],
+                                       res['n_steps']] + row[2:])
+            # Each resolution against the study's.
+            for n in self.resolutions:
+                if study_d_dx and (name, n) in done:
+                    rows.append(self.difference(
+                        '%s: D/dx = %g − %g' % (name, n, study_d_dx),
+                        done[name, study_d_dx], done[name, n]))
+        # The study's comparison, at each resolution that has both runs.
+        light, heavy = self.compared
+        for d_dx in sorted({d for _, d in done}):
+            if (light, d_dx) in done and (heavy, d_dx) in done:
+                rows.append(self.difference(
+                    'D/dx = %g: %s − %s' % (d_dx, heavy, light),
+                    done[light, d_dx], done[heavy, d_dx]))
+        write_table(self.output_path('table.md'),
+                    WHOLE_RUN_HEADER[:2] + ['D/dx', 'particles', 'steps'] +
+                    WHOLE_RUN_HEADER[2:], rows)
+        plot_mixing_series(series, self.panels,
+                           self.output_path('mixing_vs_time.png'), height=9)
+
+    def difference(self, label, first, second):
+        """The table row of ``second``'s measures less ``first``'s, each a
+        (last-quarter measures, results) pair."""
+        row = difference_row(label, first[0], second[0],
+                             self.study.chance_sd(first[1], second[1]))
+        return row[:2] + [''] * 3 + row[2:]
+
 
 PROBLEMS = [PoiseuilleProfile, PoiseuilleErrorVsRunTime, HydrostaticPressure,
             HydrostaticErrorVsRunTime, ChungOoiImpact, KharazObliqueImpact,
@@ -1608,7 +1730,7 @@ PROBLEMS = [PoiseuilleProfile, PoiseuilleErrorVsRunTime, HydrostaticPressure,
             TwoParticlesSettling, WedgeEntry, FloatingBody, CubeWaterEntry3D,
             CoupledExtremeCases, FastWaterEntry, StirredTankStudy,
             StirredTankResolution, StirredTankSafeguard, StirredTank3D,
-            WallSafeguardRange, PaddleTurn]
+            WallSafeguardRange, PaddleTurn, StudyResolution]
 
 SIMULATION_DIR, OUTPUT_DIR = 'outputs', os.path.join('manuscript', 'figures')
 

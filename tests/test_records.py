@@ -339,14 +339,15 @@ def whole_run_rows(table, name, own):
 
 
 def synthetic_study_run(path, lacey, speed=3, density=1050, guard=None,
-                        scheme_guard=None, relabelled_sd=None, n_frames=None):
+                        scheme_guard=None, relabelled_sd=None, n_frames=None,
+                        mean_up=1.0, d_dx=5):
     """A made-up completed run of a paddle case of the study to 11 s: Lacey
-    index ``lacey`` +- 0.1, alternately every 0.5 s, mean height 1
-    m, layering 0.2, none at rest, 0.9 off the floor; ``guard`` the
-    ``--body-guard`` given, ``scheme_guard`` the form the scheme ran,
+    index ``lacey`` +- 0.1, alternately every 0.5 s, mean height
+    ``mean_up``, layering 0.2, none at rest, 0.9 off the floor; ``guard``
+    the ``--body-guard`` given, ``scheme_guard`` the form the scheme ran,
     ``relabelled_sd`` the Lacey index's relabelling s.d. (none by
     default, as in the older runs), ``n_frames`` the ``--n-frames`` given
-    (none by default)."""
+    (none by default), at resolution ``d_dx``."""
     import os
     import subprocess
     head = subprocess.run(['git', 'rev-parse', 'HEAD'], cwd=ROOT,
@@ -355,11 +356,12 @@ def synthetic_study_run(path, lacey, speed=3, density=1050, guard=None,
     t = [0.05 * k for k in range(221)]
     fast = dict(c0=100.0, alpha=0.0416) if speed == 5 else {}
     res = {'status': 'completed', 'code_version': head, 'run_time_s': 4000,
-           't_final': 11.0,
+           't_final': 11.0, 'n_particles': 100 * d_dx ** 2,
+           'n_steps': 15000 * d_dx,
            'parameters': dict(stirrer='paddle', speed=float(speed),
                               density=float(density), lid=True,
                               body_guard=guard, n_frames=n_frames,
-                              **fast),
+                              d_dx=float(d_dx), **fast),
            'scheme': {'body_guard': scheme_guard or guard or 'proximity'},
            'errors': {'final_lacey_index': lacey,
                       'mean_lacey_last_quarter': lacey,
@@ -373,7 +375,7 @@ def synthetic_study_run(path, lacey, speed=3, density=1050, guard=None,
                't': t, 'lacey': [lacey + 0.1 * (-1) ** (k // 10)
                                  for k in range(221)],
                'layering': [0.2] * 221, 'segregation': [0.1] * 221,
-               'mean_up': [1.0] * 221, 'suspended': [0.9] * 221,
+               'mean_up': [mean_up] * 221, 'suspended': [0.9] * 221,
                'resting': [0.0] * 221},
                'stirrer': {'t': t}}}
     if relabelled_sd is not None:
@@ -684,3 +686,71 @@ def test_paddle_turn_trials_change_only_the_turn_and_the_barrier(
     assert rows[4][-1] == 'overlap at t = 4 s |'
     assert (tmp_path / 'records' / 'paddle_turn' /
             'size_ratio_1.2_v5_turn_3.3.json').exists()
+
+
+def test_study_resolution_sets_other_resolutions_beside_the_study(
+        tmp_path, monkeypatch, automate):
+    """``StudyResolution``: the study's 1 m/s cases of densities 1050 and
+    2500 at D/dx = 4 and 6, the study's options otherwise; its table sets
+    each beside the study's run (D/dx = 5) with their difference, and gives
+    the density's effect at each resolution that has both runs."""
+    monkeypatch.setattr(automate, 'RECORD_DIR', str(tmp_path / 'records'))
+    problem = automate.StudyResolution(str(tmp_path / 'outputs'),
+                                       str(tmp_path / 'figures'))
+    problem.setup()
+    study = dict(problem.study._runs())
+    assert [(own, {k: v for k, v in opts.items()
+                   if study[name].get(k, 'unset') != v})
+            for own, opts, name in problem.runs] == [
+        ('paddle_rho_1050_v1_d_dx_4', dict(d_dx=4)),
+        ('paddle_rho_1050_v1_d_dx_6', dict(d_dx=6)),
+        ('paddle_rho_2500_v1_d_dx_4', dict(d_dx=4)),
+        ('paddle_rho_2500_v1_d_dx_6', dict(d_dx=6))]
+    assert all(c.job_info == automate.JOB and
+               c.command.endswith('--body-guard=surface --d-dx=%d' % n)
+               for c, n in zip(problem.cases, (4, 6, 4, 6)))
+    sims = tmp_path / 'outputs' / 'stirred_tank_study'
+    for density, mean_up in ((1050, 0.8), (2500, 0.2)):
+        synthetic_study_run(str(sims / ('paddle_rho_%d_v1' % density)), 0.9,
+                            speed=1, density=density, guard='surface',
+                            relabelled_sd=0.15, mean_up=mean_up)
+    # The finer 1050 run: Lacey 1.1, 0.1 m higher; the finer 2500 run 0.3
+    # m higher. A run at D/dx = 5 in the place of the coarser 2500 run
+    # does not count.
+    synthetic_study_run(problem.cases[1].input_path(), 1.1, speed=1,
+                        guard='surface', relabelled_sd=0.15, mean_up=0.9,
+                        d_dx=6)
+    synthetic_study_run(problem.cases[2].input_path(), 1.1, speed=1,
+                        density=2500, guard='surface', relabelled_sd=0.15)
+    synthetic_study_run(problem.cases[3].input_path(), 0.9, speed=1,
+                        density=2500, guard='surface', relabelled_sd=0.15,
+                        mean_up=0.5, d_dx=6)
+    problem.run()
+    rows = [r.split(' | ') for r in (
+        tmp_path / 'figures' / 'study_resolution' / 'table.md').read_text()
+        .splitlines()[2:]]
+    assert [r[0].lstrip('| ') for r in rows] == [
+        "paddle_rho_1050_v1, the study's", 'paddle_rho_1050_v1_d_dx_4',
+        'paddle_rho_1050_v1_d_dx_6', 'paddle_rho_1050_v1: D/dx = 6 − 5',
+        "paddle_rho_2500_v1, the study's", 'paddle_rho_2500_v1_d_dx_4',
+        'paddle_rho_2500_v1_d_dx_6', 'paddle_rho_2500_v1: D/dx = 6 − 5',
+        'D/dx = 5: paddle_rho_2500_v1 − paddle_rho_1050_v1',
+        'D/dx = 6: paddle_rho_2500_v1 − paddle_rho_1050_v1']
+    assert rows[0][1:7] == ['run (%s)' % rows[0][1][5:12], '5', '2500',
+                            '75000', '4000', '0.90 ± 0.10 (0.04)']
+    assert rows[1][1:3] == ['not run', '4']
+    assert rows[2][2:5] == ['6', '3600', '90000']
+    assert rows[2][6] == '1.10 ± 0.10 (0.04)'
+    assert rows[5][1].startswith('outdated run')
+    # +0.2 = sqrt(3) 0.2 / 0.1 = 3.5 standard errors, 0.2 / 0.15 = 1.3
+    # relabelling s.d.; the heights do not move, so they have no standard
+    # error.
+    assert rows[3][6] == '+0.20 (+3.5 s.e., +1.3 chance s.d.)'
+    assert rows[3][9] == '+0.10'
+    assert rows[7][9] == '+0.30'
+    assert rows[8][9] == '-0.60' and rows[9][9] == '-0.40'
+    assert rows[9][6] == '-0.20 (-3.5 s.e., -1.3 chance s.d.)'
+    assert (tmp_path / 'records' / 'study_resolution' /
+            'paddle_rho_1050_v1_d_dx_6.json').exists()
+    assert (tmp_path / 'figures' / 'study_resolution' /
+            'mixing_vs_time.png').exists()
