@@ -437,11 +437,10 @@ def test_safeguard_whole_run_sets_study_cases_beside_the_proximity_form(
     assert got[1][9] == '13000'
     assert got[2][0] == '| paddle_rho_1050_v3, surface − proximity'
     assert got[2][3:5] == ['-0.20 (-3.5 s.e., -1.3 chance s.d.)', '']
-    # Equal layerings: 0 of the layering's chance s.d.; the mean heights
-    # have no chance s.d.
-    assert got[2][5].startswith('+0.00 (')
-    assert got[2][5].endswith(' +0.0 chance s.d.)')
-    assert got[2][6].startswith('+0.00') and 'chance' not in got[2][6]
+    # Equal layerings that do not move: no standard error, 0 of the
+    # layering's chance s.d.; the mean heights have neither.
+    assert got[2][5] == '+0.00 (+0.0 chance s.d.)'
+    assert got[2][6] == '+0.00'
     assert [r[3] for r in rows('paddle_rho_2500_v5')] == [
         '0.70 ± 0.10 (0.04)', '0.80 ± 0.10 (0.04)', '+0.10 (+1.7 s.e.)']
     assert [r[1] for r in rows('paddle_rho_1500_v1')] == ['not run'] * 2
