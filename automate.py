@@ -1616,12 +1616,14 @@ class StirredTankSafeguard(StirredTankResolution):
                 rows.append(difference_row(
                     '%s, surface − %s' % (name, own_label), first, second,
                     self.study.chance_sd(res_a, res_b)))
-        write_table(self.output_path('whole_run.md'), WHOLE_RUN_HEADER, rows)
+        write_table(self.output_path('whole_run.md'),
+                    ['case, safeguard'] + WHOLE_RUN_HEADER[1:], rows)
         plot_mixing_series(series, WHOLE_RUN_PANELS,
                            self.output_path('whole_run.png'), height=9)
         self.proximity_points = proximity
         plot_final_points(proximity, self.study.population_sizes,
                           self.output_path('proximity_vs_speed.png'))
+
 
 class StudyResolution(ResumableProblem):
     """Whether the study's comparison of densities holds at other
@@ -1635,8 +1637,8 @@ class StudyResolution(ResumableProblem):
     (:func:`difference_row`); ``mixing_vs_time.png`` their mixing series.
     :class:`StirredTankResolution` runs a 3 m/s case to 2 s at D/dx = 4 to
     10; this problem runs whole cases, at the cost of resolutions near the
-    study's (a 1 m/s case at D/dx = 6 takes about 1.6 times the study run's
-    time, at D/dx = 7 about 2.6 times). Each run is kept as a record
+    study's (particles times steps: 1.65 times the study's at D/dx = 6, 2.6
+    times at D/dx = 7). Each run is kept as a record
     (``docs/records/study_resolution/``)."""
     compared = ('paddle_rho_1050_v1', 'paddle_rho_2500_v1')
     resolutions = (4, 6)
