@@ -1227,7 +1227,33 @@ class StirredTankStudy(ResumableProblem):
                     rows)
 
 
-class PaddleTurn(ResumableProblem):
+class StudyVariants(ResumableProblem):
+    """Cases of :class:`StirredTankStudy` run again with some of their
+    options changed, each set beside the study's run of its case. A
+    subclass names its runs in :meth:`variants`; each runs as the study's
+    cases do (:meth:`StirredTankStudy.threads`) and resumes from its
+    checkpoint."""
+    since = StirredTankStudy.since
+
+    def case_since(self, name):
+        return self.since
+
+    def variants(self, study_runs):
+        """Each run's (name, options, the study's case it changes), from
+        the study's cases and options ``study_runs``."""
+        raise NotImplementedError
+
+    def setup(self):
+        self.study = StirredTankStudy(self.sim_dir, self.out_dir)
+        self.runs = list(self.variants(dict(self.study._runs())))
+        self.cases = [Simulation(self.input_path(name),
+                                 PY + 'stirred_tank_mixing.py',
+                                 **StirredTankStudy.threads(opts), **opts,
+                                 **resume_if_stopped(self.input_path(name)))
+                      for name, opts, _ in self.runs]
+
+
+class PaddleTurn(StudyVariants):
     """The size ratio's paddle cases at 3 and 5 m/s, which the paper's
     stroke stops on the overlap check (its turns press a row of two large
     disks against the end wall), run with the paddle's centre turning 3.3 D
@@ -1259,25 +1285,13 @@ class PaddleTurn(ResumableProblem):
             'paddle_size_ratio_1.2_v5', dict(paddle_turn=3.3)),
         'size_ratio_1.2_v1_turn_3.3': (
             'paddle_size_ratio_1.2_v1', dict(paddle_turn=3.3))}
-    since = StirredTankStudy.since
 
     def get_name(self):
         return 'paddle_turn'
 
-    def case_since(self, name):
-        return self.since
-
-    def setup(self):
-        self.study = StirredTankStudy(self.sim_dir, self.out_dir)
-        study_runs = dict(self.study._runs())
-        # Each trial's name and options, and the study's case it changes.
-        self.runs = [(name, dict(study_runs[case], **changes), case)
-                     for name, (case, changes) in self.trials.items()]
-        self.cases = [Simulation(self.input_path(name),
-                                 PY + 'stirred_tank_mixing.py',
-                                 **StirredTankStudy.threads(opts), **opts,
-                                 **resume_if_stopped(self.input_path(name)))
-                      for name, opts, _ in self.runs]
+    def variants(self, study_runs):
+        return [(name, dict(study_runs[case], **changes), case)
+                for name, (case, changes) in self.trials.items()]
 
     def add_row(self, rows, label, problem, name, case, opts):
         """Appends to ``rows`` the row of run ``name`` of ``problem`` (from
@@ -1625,7 +1639,7 @@ class StirredTankSafeguard(StirredTankResolution):
                           self.output_path('proximity_vs_speed.png'))
 
 
-class StudyResolution(ResumableProblem):
+class StudyResolution(StudyVariants):
     """Whether the study's comparison of densities holds at other
     resolutions: the paddle at 1 m/s with disks of density 1050, which the
     stirred water keeps off the floor, and 2500, which settle into a bed
@@ -1642,7 +1656,6 @@ class StudyResolution(ResumableProblem):
     (``docs/records/study_resolution/``)."""
     compared = ('paddle_rho_1050_v1', 'paddle_rho_2500_v1')
     resolutions = (4, 6)
-    since = StirredTankStudy.since
     panels = (('lacey', 'Lacey index'),
               ('mean_up', "disks' mean height [m]"),
               ('suspended', 'off the floor'), ('resting', 'at rest'))
@@ -1650,21 +1663,9 @@ class StudyResolution(ResumableProblem):
     def get_name(self):
         return 'study_resolution'
 
-    def case_since(self, name):
-        return self.since
-
-    def setup(self):
-        self.study = StirredTankStudy(self.sim_dir, self.out_dir)
-        study_runs = dict(self.study._runs())
-        # Each run's name and options, and the study's case it runs again.
-        self.runs = [('%s_d_dx_%d' % (name, n),
-                      dict(study_runs[name], d_dx=n), name)
-                     for name in self.compared for n in self.resolutions]
-        self.cases = [Simulation(self.input_path(own),
-                                 PY + 'stirred_tank_mixing.py', job_info=JOB,
-                                 **opts, **resume_if_stopped(
-                                     self.input_path(own)))
-                      for own, opts, _ in self.runs]
+    def variants(self, study_runs):
+        return [('%s_d_dx_%d' % (name, n), dict(study_runs[name], d_dx=n),
+                 name) for name in self.compared for n in self.resolutions]
 
     def run(self):
         self.make_output_dir()
