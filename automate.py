@@ -1641,21 +1641,23 @@ class StirredTankSafeguard(StirredTankResolution):
 
 class StudyResolution(StudyVariants):
     """Whether the study's comparison of densities holds at other
-    resolutions: the paddle at 1 m/s with disks of density 1050, which the
-    stirred water keeps off the floor, and 2500, which settle into a bed
-    (``compared``), run to 11 s at D/dx = 4 and 6 with the study's options
-    otherwise, beside the study's runs (D/dx = 5). ``table.md`` gives each
-    run's last-quarter measures (:func:`last_quarter`), each run's change
-    from the study's run of its case, and the density's effect (2500 less
-    1050) at each resolution, each in standard errors and chance spreads
+    resolutions: the paddle with disks of density 1050, which the stirred
+    water keeps off the floor, and 2500, which settle into a bed, run to
+    11 s at other D/dx with the study's options otherwise, beside the
+    study's runs (D/dx = 5): at 1 m/s at D/dx = 4 and 6, at 3 m/s at
+    D/dx = 4 (``compared``: each pair of cases and its resolutions).
+    ``table.md`` gives each run's last-quarter measures
+    (:func:`last_quarter`), each run's change from the study's run of its
+    case, and the density's effect (2500 less 1050) at each speed and
+    resolution, each in standard errors and chance spreads
     (:func:`difference_row`); ``mixing_vs_time.png`` their mixing series.
     :class:`StirredTankResolution` runs a 3 m/s case to 2 s at D/dx = 4 to
     10; this problem runs whole cases, at the cost of resolutions near the
     study's (particles times steps: 1.65 times the study's at D/dx = 6, 2.6
     times at D/dx = 7). Each run is kept as a record
     (``docs/records/study_resolution/``)."""
-    compared = ('paddle_rho_1050_v1', 'paddle_rho_2500_v1')
-    resolutions = (4, 6)
+    compared = {('paddle_rho_1050_v1', 'paddle_rho_2500_v1'): (4, 6),
+                ('paddle_rho_1050_v3', 'paddle_rho_2500_v3'): (4,)}
     panels = (('lacey', 'Lacey index'),
               ('mean_up', "disks' mean height [m]"),
               ('suspended', 'off the floor'), ('resting', 'at rest'))
@@ -1665,59 +1667,69 @@ class StudyResolution(StudyVariants):
 
     def variants(self, study_runs):
         return [('%s_d_dx_%d' % (name, n), dict(study_runs[name], d_dx=n),
-                 name) for name in self.compared for n in self.resolutions]
+                 name) for pair, resolutions in self.compared.items()
+                for name in pair for n in resolutions]
 
     def run(self):
         self.make_output_dir()
-        study, study_runs = self.study.get_name(), dict(self.study._runs())
         rows, series = [], []
-        # The completed runs' (last-quarter measures, results), by case
-        # and resolution.
-        done = {}
-        for name in self.compared:
-            theirs = Simulation(os.path.join(self.sim_dir, study, name), '')
-            runs = [(study, name, theirs, study_runs[name], None,
-                     "%s, the study's" % name)] + [
-                (self.get_name(), own, case, opts, opts['d_dx'], own)
-                for (own, opts, case_name), case in zip(self.runs, self.cases)
-                if case_name == name]
-            study_d_dx = None
-            for problem, run_name, case, opts, d_dx, label in runs:
-                res, source = record_or_results(problem, run_name, case,
-                                                opts=opts, since=self.since)
-                if res is None or res['status'] != 'completed' or \
-                        source.startswith('outdated'):
-                    rows.append([label, '%s, %s' % (source, res['status'])
-                                 if res else not_run(case.input_path()),
-                                 d_dx or ''] + [''] * 12)
-                    continue
-                m, quarter = last_quarter(res, source)
-                d_dx = res['parameters']['d_dx']
-                done[name, d_dx] = quarter, res
-                if problem == study:
-                    study_d_dx = d_dx
-                series.append(('%s, D/dx = %g' % (name, d_dx), m))
-                row = whole_run_row(label, source, res, quarter)
-                rows.append(row[:2] + ['%g' % d_dx, res['n_particles'],
-                                       res['n_steps']] + row[2:])
-            # Each resolution against the study's.
-            for n in self.resolutions:
-                if study_d_dx and (name, n) in done:
+        for pair, resolutions in self.compared.items():
+            done = {}
+            for name in pair:
+                d_dx, runs_done = self.case_rows(name, rows, series)
+                done.update(runs_done)
+                # Each resolution against the study's.
+                for n in resolutions:
+                    if d_dx and (name, n) in done:
+                        rows.append(self.difference(
+                            '%s: D/dx = %g − %g' % (name, n, d_dx),
+                            done[name, d_dx], done[name, n]))
+            # The study's comparison, at each resolution with both runs.
+            light, heavy = pair
+            for d_dx in sorted({d for _, d in done}):
+                if (light, d_dx) in done and (heavy, d_dx) in done:
                     rows.append(self.difference(
-                        '%s: D/dx = %g − %g' % (name, n, study_d_dx),
-                        done[name, study_d_dx], done[name, n]))
-        # The study's comparison, at each resolution that has both runs.
-        light, heavy = self.compared
-        for d_dx in sorted({d for _, d in done}):
-            if (light, d_dx) in done and (heavy, d_dx) in done:
-                rows.append(self.difference(
-                    'D/dx = %g: %s − %s' % (d_dx, heavy, light),
-                    done[light, d_dx], done[heavy, d_dx]))
+                        'D/dx = %g: %s − %s' % (d_dx, heavy, light),
+                        done[light, d_dx], done[heavy, d_dx]))
         write_table(self.output_path('table.md'),
                     WHOLE_RUN_HEADER[:2] + ['D/dx', 'particles', 'steps'] +
                     WHOLE_RUN_HEADER[2:], rows)
         plot_mixing_series(series, self.panels,
                            self.output_path('mixing_vs_time.png'), height=9)
+
+    def case_rows(self, name, rows, series):
+        """Appends the rows of the study's run of case ``name`` and of its
+        runs here to ``rows`` and their mixing series to ``series``; returns
+        the study run's D/dx (None unless it completed) and the completed
+        runs' (last-quarter measures, results) by (case, D/dx)."""
+        study = self.study.get_name()
+        study_runs = dict(self.study._runs())
+        theirs = Simulation(os.path.join(self.sim_dir, study, name), '')
+        runs = [(study, name, theirs, study_runs[name], None,
+                 "%s, the study's" % name)] + [
+            (self.get_name(), own, case, opts, opts['d_dx'], own)
+            for (own, opts, case_name), case in zip(self.runs, self.cases)
+            if case_name == name]
+        done, study_d_dx = {}, None
+        for problem, run_name, case, opts, d_dx, label in runs:
+            res, source = record_or_results(problem, run_name, case,
+                                            opts=opts, since=self.since)
+            if res is None or res['status'] != 'completed' or \
+                    source.startswith('outdated'):
+                rows.append([label, '%s, %s' % (source, res['status'])
+                             if res else not_run(case.input_path()),
+                             d_dx or ''] + [''] * 12)
+                continue
+            m, quarter = last_quarter(res, source)
+            d_dx = res['parameters']['d_dx']
+            done[name, d_dx] = quarter, res
+            if problem == study:
+                study_d_dx = d_dx
+            series.append(('%s, D/dx = %g' % (name, d_dx), m))
+            row = whole_run_row(label, source, res, quarter)
+            rows.append(row[:2] + ['%g' % d_dx, res['n_particles'],
+                                   res['n_steps']] + row[2:])
+        return study_d_dx, done
 
     def difference(self, label, first, second):
         """The table row of ``second``'s measures less ``first``'s, each a
