@@ -1650,7 +1650,8 @@ class StudyResolution(StudyVariants):
     (:func:`last_quarter`), each run's change from the study's run of its
     case, and the density's effect (2500 less 1050) at each speed and
     resolution, each in standard errors and chance spreads
-    (:func:`difference_row`); ``mixing_vs_time.png`` their mixing series.
+    (:func:`difference_row`); ``mixing_vs_time_v1.png`` and ``_v3.png``
+    the mixing series of each speed's runs.
     :class:`StirredTankResolution` runs a 3 m/s case to 2 s at D/dx = 4 to
     10; this problem runs whole cases, at the cost of resolutions near the
     study's (particles times steps: 1.65 times the study's at D/dx = 6, 2.6
@@ -1672,18 +1673,18 @@ class StudyResolution(StudyVariants):
 
     def run(self):
         self.make_output_dir()
-        rows, series = [], []
+        rows = []
         for pair, resolutions in self.compared.items():
-            done = {}
+            done, series = {}, []
             for name in pair:
-                d_dx, runs_done = self.case_rows(name, rows, series)
+                study_d_dx, runs_done = self.case_rows(name, rows, series)
                 done.update(runs_done)
                 # Each resolution against the study's.
                 for n in resolutions:
-                    if d_dx and (name, n) in done:
+                    if study_d_dx and (name, n) in done:
                         rows.append(self.difference(
-                            '%s: D/dx = %g − %g' % (name, n, d_dx),
-                            done[name, d_dx], done[name, n]))
+                            '%s: D/dx = %g − %g' % (name, n, study_d_dx),
+                            done[name, study_d_dx], done[name, n]))
             # The study's comparison, at each resolution with both runs.
             light, heavy = pair
             for d_dx in sorted({d for _, d in done}):
@@ -1691,11 +1692,12 @@ class StudyResolution(StudyVariants):
                     rows.append(self.difference(
                         'D/dx = %g: %s − %s' % (d_dx, heavy, light),
                         done[light, d_dx], done[heavy, d_dx]))
+            speed = light.rsplit('_', 1)[1]
+            plot_mixing_series(series, self.panels, self.output_path(
+                'mixing_vs_time_%s.png' % speed), height=9)
         write_table(self.output_path('table.md'),
                     WHOLE_RUN_HEADER[:2] + ['D/dx', 'particles', 'steps'] +
                     WHOLE_RUN_HEADER[2:], rows)
-        plot_mixing_series(series, self.panels,
-                           self.output_path('mixing_vs_time.png'), height=9)
 
     def case_rows(self, name, rows, series):
         """Appends the rows of the study's run of case ``name`` and of its

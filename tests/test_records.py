@@ -764,5 +764,5 @@ def test_study_resolution_sets_other_resolutions_beside_the_study(
     assert rows[14][1:3] == ['not run', '4'] and rows[15][9] == '-0.60'
     assert (tmp_path / 'records' / 'study_resolution' /
             'paddle_rho_1050_v1_d_dx_6.json').exists()
-    assert (tmp_path / 'figures' / 'study_resolution' /
-            'mixing_vs_time.png').exists()
+    assert all((tmp_path / 'figures' / 'study_resolution' /
+                ('mixing_vs_time_%s.png' % v)).exists() for v in ('v1', 'v3'))
