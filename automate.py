@@ -861,10 +861,14 @@ class FastWaterEntry(ExampleRuns):
 
 class StirredTank3D(ExampleRuns):
     """108 spheres stirred by a bottom impeller in a box tank, 3D, to 3 s
-    on 2 threads (hours)."""
+    on 2 threads (hours each), with each form of the bodies' no-penetration
+    safeguard: the proximity form, with which the first run was made, and
+    the surface form, the 2D study's (docs/stirred_tank.md, "3D")."""
     name = 'stirred_tank_3d'
     script = 'stirred_tank_3d.py'
-    runs = {'impeller_d_dx_4': dict(openmp=None)}
+    runs = {'impeller_d_dx_4': dict(openmp=None, body_guard='proximity'),
+            'impeller_d_dx_4_surface': dict(openmp=None,
+                                            body_guard='surface')}
     job = dict(n_core=2, n_thread=2)
     keep_records = True
     figures = ('mixing.png', 'mixing.gif', 'snapshot_3.00s.png')

@@ -578,6 +578,9 @@ def test_the_3d_tank_is_tabulated_from_its_record_once_its_outputs_go(
     table = tmp_path / 'out' / 'stirred_tank_3d' / 'table.md'
     problem.run()
     assert '| impeller_d_dx_4 | not run | ? |' in table.read_text()
+    assert '| impeller_d_dx_4_surface | not run | ? |' in table.read_text()
+    assert [c.command.endswith('--body-guard=%s' % form) for c, form in zip(
+        problem.cases, ('proximity', 'surface'))] == [True, True]
     run.mkdir(parents=True)
     res = {'status': 'completed', 'code_version': 'abc1234', 'n_steps': 40,
            'n_particles': 7, 'run_time_s': 12.0,
