@@ -37,8 +37,10 @@ turns (docs/stirred_tank.md). ``--kernel QuinticSpline --hdx 1.2`` runs
 the quintic spline.
 
 Cost: D/dx = 4 (dx = 5 mm) has 74k particles and 31 contact sub-steps a
-step (docs/stirred_tank.md). ``--body-guard surface`` gives the spheres
-and the impeller the surface form of the no-penetration safeguard.
+step (docs/stirred_tank.md). The spheres and the impeller have the
+surface form of the no-penetration safeguard; ``--body-guard proximity``
+gives them the proximity form, with which the first run was made (its
+Lacey index 0.11 higher over the last quarter, 1.2 chance spreads).
 
     python examples/stirred_tank_3d.py --tf 0.1            # a short check
     python examples/stirred_tank_3d.py --openmp            # 3 s, hours
@@ -97,14 +99,13 @@ class StirredTank3D(StirredTankApplication):
             self.scheme.configure(repulsion=GUARD_RANGE / o.hdx)
 
     def create_scheme(self):
-        # The safeguard acts by proximity at the bodies, the form this
-        # tank's runs were made with (the 2D study runs the surface form);
-        # --body-guard surface runs the surface form (docs/stirred_tank.md).
+        # The bodies get the surface form of the safeguard, the scheme's
+        # default and the 2D study's; --body-guard proximity runs the form
+        # of this tank's first run (docs/stirred_tank.md, "3D").
         return SPHDEMScheme(dim=3, fluids=['fluid'], walls=['wall'],
                             rigid_bodies=['spheres', 'impeller'], rho0=RHO0,
                             c0=1.0, h0=1.0, nu=NU, alpha=0.1,
-                            kernel='WendlandQuintic',
-                            body_guard='proximity')
+                            kernel='WendlandQuintic')
 
     def sphere_centres(self):
         """Centres of the block of spheres and their population."""
