@@ -434,7 +434,8 @@ def test_stirred_tank_3d_scene_has_wendland_c2_at_h_1_3_dx(tmp_path):
     three wall layers: the walls' outermost particles 2.5 dx outside the
     fluid's box), with the no-penetration safeguard's range at the 0.75 dx
     of the quintic spline at h = 1.2 dx, at the walls and at the bodies,
-    and still 0.75 dx at another ``--hdx``. No fluid starts within that
+    and still 0.75 dx at another ``--hdx`` (the surface form at the
+    bodies, the proximity form at the walls). No fluid starts within that
     range of a sphere's dummy particles, also when ``--repulsion`` sets
     it (0.8 h = 1.04 dx)."""
     from scipy.spatial import cKDTree
@@ -455,12 +456,16 @@ def test_stirred_tank_3d_scene_has_wendland_c2_at_h_1_3_dx(tmp_path):
         wall = arrays['wall']
         assert wall.x.min() == pytest.approx(-(layers - 0.5) * dx)
         assert wall.y.min() == pytest.approx(-(layers - 0.5) * dx)
-        guards = [(eq.sources, eq.r0) for eq in scheme_equations(app.scheme)
-                  if hasattr(eq, 'r0')]
+        eqs = scheme_equations(app.scheme)
+        guards = [(eq.sources, eq.r0) for eq in eqs if type(eq).__name__
+                  in ('BoundaryRepulsion', 'SurfaceRepulsion')]
         assert set().union(*(src for src, _ in guards)) == {
-            'wall', 'spheres', 'impeller', 'fluid'}
+            'wall', 'spheres', 'impeller'}
         for _, r0 in guards:
             assert r0 == pytest.approx(r0_dx * dx)
+        # The surface form: the bodies take no proximity reaction.
+        assert [eq.r0 for eq in eqs
+                if type(eq).__name__ == 'FluidForceOnBody'] == [0.0, 0.0]
         fluid, spheres = arrays['fluid'], arrays['spheres']
         near, _ = cKDTree(np.c_[spheres.x, spheres.y, spheres.z]).query(
             np.c_[fluid.x, fluid.y, fluid.z])
