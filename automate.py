@@ -1249,12 +1249,18 @@ class StudyVariants(ResumableProblem):
 
     def setup(self):
         self.study = StirredTankStudy(self.sim_dir, self.out_dir)
-        self.runs = list(self.variants(dict(self.study._runs())))
+        self.study_runs = dict(self.study._runs())
+        self.runs = list(self.variants(self.study_runs))
         self.cases = [Simulation(self.input_path(name),
                                  PY + 'stirred_tank_mixing.py',
                                  **StirredTankStudy.threads(opts), **opts,
                                  **resume_if_stopped(self.input_path(name)))
                       for name, opts, _ in self.runs]
+
+    def study_run(self, name):
+        """The study's run of its case ``name``, where the study runs it."""
+        return Simulation(os.path.join(self.sim_dir, self.study.get_name(),
+                                       name), '')
 
 
 class PaddleTurn(StudyVariants):
@@ -1328,15 +1334,14 @@ class PaddleTurn(StudyVariants):
     def run(self):
         self.make_output_dir()
         rows, series, shown = [], [], set()
-        study, study_runs = self.study.get_name(), dict(self.study._runs())
         for (name, opts, case_name), case in zip(self.runs, self.cases):
             # The study's run of the case, once, above its first trial.
             if case_name not in shown:
                 shown.add(case_name)
-                theirs = Simulation(os.path.join(self.sim_dir, study,
-                                                 case_name), '')
                 self.add_row(rows, "%s, the study's (3 D turn)" % case_name,
-                             study, case_name, theirs, study_runs[case_name])
+                             self.study.get_name(), case_name,
+                             self.study_run(case_name),
+                             self.study_runs[case_name])
             res = self.add_row(rows, name, self.get_name(), name, case, opts)
             if res is not None and res['status'] == 'completed':
                 series.append((name, res['curves']['mixing']))
@@ -1709,10 +1714,8 @@ class StudyResolution(StudyVariants):
         the study run's D/dx (None unless it completed) and the completed
         runs' (last-quarter measures, results) by (case, D/dx)."""
         study = self.study.get_name()
-        study_runs = dict(self.study._runs())
-        theirs = Simulation(os.path.join(self.sim_dir, study, name), '')
-        runs = [(study, name, theirs, study_runs[name], None,
-                 "%s, the study's" % name)] + [
+        runs = [(study, name, self.study_run(name), self.study_runs[name],
+                 None, "%s, the study's" % name)] + [
             (self.get_name(), own, case, opts, opts['d_dx'], own)
             for (own, opts, case_name), case in zip(self.runs, self.cases)
             if case_name == name]
