@@ -1654,7 +1654,7 @@ class StudyResolution(StudyVariants):
     water keeps off the floor, and 2500, which settle into a bed, run to
     11 s at other D/dx with the study's options otherwise, beside the
     study's runs (D/dx = 5): at 1 m/s at D/dx = 4 and 6, at 3 m/s at
-    D/dx = 4 (``compared``: each pair of cases and its resolutions).
+    D/dx = 4 and 6 (``compared``: each pair of cases and its resolutions).
     ``table.md`` gives each run's last-quarter measures
     (:func:`last_quarter`), each run's change from the study's run of its
     case, and the density's effect (2500 less 1050) at each speed and
@@ -1667,7 +1667,7 @@ class StudyResolution(StudyVariants):
     times at D/dx = 7). Each run is kept as a record
     (``docs/records/study_resolution/``)."""
     compared = {('paddle_rho_1050_v1', 'paddle_rho_2500_v1'): (4, 6),
-                ('paddle_rho_1050_v3', 'paddle_rho_2500_v3'): (4,)}
+                ('paddle_rho_1050_v3', 'paddle_rho_2500_v3'): (4, 6)}
     panels = (('lacey', 'Lacey index'),
               ('mean_up', "disks' mean height [m]"),
               ('suspended', 'off the floor'), ('resting', 'at rest'))

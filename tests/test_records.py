@@ -693,7 +693,7 @@ def test_paddle_turn_trials_change_only_the_turn_and_the_barrier(
 def test_study_resolution_sets_other_resolutions_beside_the_study(
         tmp_path, monkeypatch, automate):
     """``StudyResolution``: the study's 1 m/s cases of densities 1050 and
-    2500 at D/dx = 4 and 6 and its 3 m/s ones at D/dx = 4, the study's
+    2500 at D/dx = 4 and 6 and its 3 m/s ones too, the study's
     options otherwise; its table sets each beside the study's run (D/dx =
     5) with their difference, and gives the density's effect at each speed
     and resolution that has both runs."""
@@ -710,10 +710,12 @@ def test_study_resolution_sets_other_resolutions_beside_the_study(
         ('paddle_rho_2500_v1_d_dx_4', dict(d_dx=4)),
         ('paddle_rho_2500_v1_d_dx_6', dict(d_dx=6)),
         ('paddle_rho_1050_v3_d_dx_4', dict(d_dx=4)),
-        ('paddle_rho_2500_v3_d_dx_4', dict(d_dx=4))]
+        ('paddle_rho_1050_v3_d_dx_6', dict(d_dx=6)),
+        ('paddle_rho_2500_v3_d_dx_4', dict(d_dx=4)),
+        ('paddle_rho_2500_v3_d_dx_6', dict(d_dx=6))]
     assert all(c.job_info == automate.JOB and
                c.command.endswith('--body-guard=surface --d-dx=%d' % n)
-               for c, n in zip(problem.cases, (4, 6, 4, 6, 4, 4)))
+               for c, n in zip(problem.cases, (4, 6) * 4))
     sims = tmp_path / 'outputs' / 'stirred_tank_study'
     for density, mean_up in ((1050, 0.8), (2500, 0.2)):
         for speed in (1, 3):
@@ -746,8 +748,9 @@ def test_study_resolution_sets_other_resolutions_beside_the_study(
         'D/dx = 5: paddle_rho_2500_v1 − paddle_rho_1050_v1',
         'D/dx = 6: paddle_rho_2500_v1 − paddle_rho_1050_v1',
         "paddle_rho_1050_v3, the study's", 'paddle_rho_1050_v3_d_dx_4',
-        'paddle_rho_1050_v3: D/dx = 4 − 5',
+        'paddle_rho_1050_v3_d_dx_6', 'paddle_rho_1050_v3: D/dx = 4 − 5',
         "paddle_rho_2500_v3, the study's", 'paddle_rho_2500_v3_d_dx_4',
+        'paddle_rho_2500_v3_d_dx_6',
         'D/dx = 5: paddle_rho_2500_v3 − paddle_rho_1050_v3']
     assert rows[0][1:7] == ['run (%s)' % rows[0][1][5:12], '5', '2500',
                             '75000', '4000', '0.90 ± 0.10 (0.04)']
@@ -763,8 +766,9 @@ def test_study_resolution_sets_other_resolutions_beside_the_study(
     assert rows[7][9] == '+0.30'
     assert rows[8][9] == '-0.60' and rows[9][9] == '-0.40'
     assert rows[9][6] == '-0.20 (-3.5 s.e., -1.3 chance s.d.)'
-    assert rows[11][2] == '4' and rows[12][9] == '-0.20'
-    assert rows[14][1:3] == ['not run', '4'] and rows[15][9] == '-0.60'
+    assert rows[11][2] == '4' and rows[12][1:3] == ['not run', '6']
+    assert rows[13][9] == '-0.20'
+    assert rows[15][1:3] == ['not run', '4'] and rows[17][9] == '-0.60'
     assert (tmp_path / 'records' / 'study_resolution' /
             'paddle_rho_1050_v1_d_dx_6.json').exists()
     assert all((tmp_path / 'figures' / 'study_resolution' /
