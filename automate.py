@@ -1653,21 +1653,22 @@ class StudyResolution(StudyVariants):
     resolutions: the paddle with disks of density 1050, which the stirred
     water keeps off the floor, and 2500, which settle into a bed, run to
     11 s at other D/dx with the study's options otherwise, beside the
-    study's runs (D/dx = 5): at 1 m/s at D/dx = 4 and 6, at 3 m/s at
-    D/dx = 4 and 6 (``compared``: each pair of cases and its resolutions).
+    study's runs (D/dx = 5): at 1 and 3 m/s at D/dx = 4 and 6, at 5 m/s at
+    D/dx = 4 (``compared``: each pair of cases and its resolutions).
     ``table.md`` gives each run's last-quarter measures
     (:func:`last_quarter`), each run's change from the study's run of its
     case, and the density's effect (2500 less 1050) at each speed and
     resolution, each in standard errors and chance spreads
-    (:func:`difference_row`); ``mixing_vs_time_v1.png`` and ``_v3.png``
-    the mixing series of each speed's runs.
+    (:func:`difference_row`); ``mixing_vs_time_v1.png``, ``_v3.png`` and
+    ``_v5.png`` the mixing series of each speed's runs.
     :class:`StirredTankResolution` runs a 3 m/s case to 2 s at D/dx = 4 to
     10; this problem runs whole cases, at the cost of resolutions near the
     study's (particles times steps: 1.65 times the study's at D/dx = 6, 2.6
     times at D/dx = 7). Each run is kept as a record
     (``docs/records/study_resolution/``)."""
     compared = {('paddle_rho_1050_v1', 'paddle_rho_2500_v1'): (4, 6),
-                ('paddle_rho_1050_v3', 'paddle_rho_2500_v3'): (4, 6)}
+                ('paddle_rho_1050_v3', 'paddle_rho_2500_v3'): (4, 6),
+                ('paddle_rho_1050_v5', 'paddle_rho_2500_v5'): (4,)}
     panels = (('lacey', 'Lacey index'),
               ('mean_up', "disks' mean height [m]"),
               ('suspended', 'off the floor'), ('resting', 'at rest'))

@@ -693,7 +693,8 @@ def test_paddle_turn_trials_change_only_the_turn_and_the_barrier(
 def test_study_resolution_sets_other_resolutions_beside_the_study(
         tmp_path, monkeypatch, automate):
     """``StudyResolution``: the study's 1 m/s cases of densities 1050 and
-    2500 at D/dx = 4 and 6 and its 3 m/s ones too, the study's
+    2500 at D/dx = 4 and 6, its 3 m/s ones too and its 5 m/s ones at D/dx
+    = 4, the study's
     options otherwise; its table sets each beside the study's run (D/dx =
     5) with their difference, and gives the density's effect at each speed
     and resolution that has both runs."""
@@ -712,19 +713,29 @@ def test_study_resolution_sets_other_resolutions_beside_the_study(
         ('paddle_rho_1050_v3_d_dx_4', dict(d_dx=4)),
         ('paddle_rho_1050_v3_d_dx_6', dict(d_dx=6)),
         ('paddle_rho_2500_v3_d_dx_4', dict(d_dx=4)),
-        ('paddle_rho_2500_v3_d_dx_6', dict(d_dx=6))]
-    assert all(c.job_info == automate.JOB and
+        ('paddle_rho_2500_v3_d_dx_6', dict(d_dx=6)),
+        ('paddle_rho_1050_v5_d_dx_4', dict(d_dx=4)),
+        ('paddle_rho_2500_v5_d_dx_4', dict(d_dx=4))]
+    # The 5 m/s cases, at c0 = 100 m/s, on both cores as in the study.
+    assert all(c.job_info == (automate.JOB if k < 8 else
+                              dict(n_core=2, n_thread=2)) and
                c.command.endswith('--body-guard=surface --d-dx=%d' % n)
-               for c, n in zip(problem.cases, (4, 6) * 4))
+               for k, (c, n) in enumerate(zip(problem.cases,
+                                              (4, 6) * 4 + (4, 4))))
+    assert all('--openmp' in c.command for c in problem.cases[8:])
     sims = tmp_path / 'outputs' / 'stirred_tank_study'
     for density, mean_up in ((1050, 0.8), (2500, 0.2)):
-        for speed in (1, 3):
+        for speed in (1, 3, 5):
             synthetic_study_run(str(sims / ('paddle_rho_%d_v%d' % (
                 density, speed))), 0.9, speed=speed, density=density,
                 guard='surface', relabelled_sd=0.15, mean_up=mean_up)
     # At 3 m/s only the 1050 run at D/dx = 4, 0.2 m lower.
     synthetic_study_run(problem.cases[4].input_path(), 0.9, guard='surface',
                         relabelled_sd=0.15, mean_up=0.6, d_dx=4)
+    # At 5 m/s only the 2500 run, 0.1 m higher.
+    synthetic_study_run(problem.cases[9].input_path(), 0.9, speed=5,
+                        density=2500, guard='surface', relabelled_sd=0.15,
+                        mean_up=0.3, d_dx=4)
     # The finer 1050 run: Lacey 1.1, 0.1 m higher; the finer 2500 run 0.3
     # m higher. A run at D/dx = 5 in the place of the coarser 2500 run
     # does not count.
@@ -751,7 +762,11 @@ def test_study_resolution_sets_other_resolutions_beside_the_study(
         'paddle_rho_1050_v3_d_dx_6', 'paddle_rho_1050_v3: D/dx = 4 − 5',
         "paddle_rho_2500_v3, the study's", 'paddle_rho_2500_v3_d_dx_4',
         'paddle_rho_2500_v3_d_dx_6',
-        'D/dx = 5: paddle_rho_2500_v3 − paddle_rho_1050_v3']
+        'D/dx = 5: paddle_rho_2500_v3 − paddle_rho_1050_v3',
+        "paddle_rho_1050_v5, the study's", 'paddle_rho_1050_v5_d_dx_4',
+        "paddle_rho_2500_v5, the study's", 'paddle_rho_2500_v5_d_dx_4',
+        'paddle_rho_2500_v5: D/dx = 4 − 5',
+        'D/dx = 5: paddle_rho_2500_v5 − paddle_rho_1050_v5']
     assert rows[0][1:7] == ['run (%s)' % rows[0][1][5:12], '5', '2500',
                             '75000', '4000', '0.90 ± 0.10 (0.04)']
     assert rows[1][1:3] == ['not run', '4']
@@ -769,7 +784,10 @@ def test_study_resolution_sets_other_resolutions_beside_the_study(
     assert rows[11][2] == '4' and rows[12][1:3] == ['not run', '6']
     assert rows[13][9] == '-0.20'
     assert rows[15][1:3] == ['not run', '4'] and rows[17][9] == '-0.60'
+    assert rows[19][1:3] == ['not run', '4'] and rows[21][2] == '4'
+    assert rows[22][9] == '+0.10' and rows[23][9] == '-0.60'
     assert (tmp_path / 'records' / 'study_resolution' /
             'paddle_rho_1050_v1_d_dx_6.json').exists()
     assert all((tmp_path / 'figures' / 'study_resolution' /
-                ('mixing_vs_time_%s.png' % v)).exists() for v in ('v1', 'v3'))
+                ('mixing_vs_time_%s.png' % v)).exists()
+               for v in ('v1', 'v3', 'v5'))
