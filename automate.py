@@ -1259,8 +1259,7 @@ class StudyVariants(ResumableProblem):
 
     def study_run(self, name):
         """The study's run of its case ``name``, where the study runs it."""
-        return Simulation(os.path.join(self.sim_dir, self.study.get_name(),
-                                       name), '')
+        return Simulation(self.study.input_path(name), '')
 
 
 class PaddleTurn(StudyVariants):
@@ -1609,7 +1608,7 @@ class StirredTankSafeguard(StirredTankResolution):
         cases = self.cases[len(self.resolutions):]
         for (name, opts, own_name, own_opts, own_label), own in zip(
                 self.whole, cases):
-            theirs = Simulation(os.path.join(self.sim_dir, study, name), '')
+            theirs = Simulation(self.study.input_path(name), '')
             means = []
             for problem, run_name, case, case_opts, label in [
                     (self.get_name(), own_name, own, own_opts,

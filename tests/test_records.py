@@ -692,10 +692,9 @@ def test_paddle_turn_trials_change_only_the_turn_and_the_barrier(
 
 def test_study_resolution_sets_other_resolutions_beside_the_study(
         tmp_path, monkeypatch, automate):
-    """``StudyResolution``: the study's 1 m/s cases of densities 1050 and
-    2500 at D/dx = 4 and 6, its 3 m/s ones too and its 5 m/s ones at D/dx
-    = 4, the study's
-    options otherwise; its table sets each beside the study's run (D/dx =
+    """``StudyResolution``: the study's 1 and 3 m/s cases of densities
+    1050 and 2500 at D/dx = 4 and 6 and its 5 m/s ones at D/dx = 4, the
+    study's options otherwise; its table sets each beside the study's run (D/dx =
     5) with their difference, and gives the density's effect at each speed
     and resolution that has both runs."""
     monkeypatch.setattr(automate, 'RECORD_DIR', str(tmp_path / 'records'))
