@@ -1653,13 +1653,16 @@ class StudyResolution(StudyVariants):
     water keeps off the floor, and 2500, which settle into a bed, run to
     11 s at other D/dx with the study's options otherwise, beside the
     study's runs (D/dx = 5): at 1 and 3 m/s at D/dx = 4 and 6, at 5 m/s at
-    D/dx = 4 (``compared``: each pair of cases and its resolutions).
-    ``table.md`` gives each run's last-quarter measures
-    (:func:`last_quarter`), each run's change from the study's run of its
-    case, and the density's effect (2500 less 1050) at each speed and
-    resolution, each in standard errors and chance spreads
+    D/dx = 4; and the mixed population, whose two densities separate within
+    one run (its layering), at 1 m/s at D/dx = 4 and 6 and at 3 m/s at
+    D/dx = 4 (``compared``: each group of cases, a pair of densities or one
+    case, and its resolutions). ``table.md`` gives each run's last-quarter
+    measures (:func:`last_quarter`), each run's change from the study's run
+    of its case, and for a pair the density's effect (2500 less 1050) at
+    each speed and resolution, each in standard errors and chance spreads
     (:func:`difference_row`); ``mixing_vs_time_v1.png``, ``_v3.png`` and
-    ``_v5.png`` the mixing series of each speed's runs.
+    ``_v5.png`` the mixing series of each speed's pair,
+    ``mixing_vs_time_mixed_v1.png`` and ``_v3.png`` the mixed population's.
     :class:`StirredTankResolution` runs a 3 m/s case to 2 s at D/dx = 4 to
     10; this problem runs whole cases, at the cost of resolutions near the
     study's (particles times steps: 1.65 times the study's at D/dx = 6, 2.6
@@ -1667,7 +1670,9 @@ class StudyResolution(StudyVariants):
     (``docs/records/study_resolution/``)."""
     compared = {('paddle_rho_1050_v1', 'paddle_rho_2500_v1'): (4, 6),
                 ('paddle_rho_1050_v3', 'paddle_rho_2500_v3'): (4, 6),
-                ('paddle_rho_1050_v5', 'paddle_rho_2500_v5'): (4,)}
+                ('paddle_rho_1050_v5', 'paddle_rho_2500_v5'): (4,),
+                ('paddle_mixed_1050_2500_v1',): (4, 6),
+                ('paddle_mixed_1050_2500_v3',): (4,)}
     panels = (('lacey', 'Lacey index'),
               ('mean_up', "disks' mean height [m]"),
               ('suspended', 'off the floor'), ('resting', 'at rest'))
@@ -1683,9 +1688,9 @@ class StudyResolution(StudyVariants):
     def run(self):
         self.make_output_dir()
         rows = []
-        for pair, resolutions in self.compared.items():
+        for group, resolutions in self.compared.items():
             done, series = {}, []
-            for name in pair:
+            for name in group:
                 study_d_dx, runs_done = self.case_rows(name, rows, series)
                 done.update(runs_done)
                 # Each resolution against the study's.
@@ -1694,16 +1699,12 @@ class StudyResolution(StudyVariants):
                         rows.append(self.difference(
                             '%s: D/dx = %g − %g' % (name, n, study_d_dx),
                             done[name, study_d_dx], done[name, n]))
-            # The study's comparison, at each resolution with both runs.
-            light, heavy = pair
-            for d_dx in sorted({d for _, d in done}):
-                if (light, d_dx) in done and (heavy, d_dx) in done:
-                    rows.append(self.difference(
-                        'D/dx = %g: %s − %s' % (d_dx, heavy, light),
-                        done[light, d_dx], done[heavy, d_dx]))
-            speed = light.rsplit('_', 1)[1]
+            if len(group) == 2:
+                self.density_effect(group, done, rows)
+            speed = group[0].rsplit('_', 1)[1]
+            mixed = '' if len(group) == 2 else 'mixed_'
             plot_mixing_series(series, self.panels, self.output_path(
-                'mixing_vs_time_%s.png' % speed), height=9)
+                'mixing_vs_time_%s%s.png' % (mixed, speed)), height=9)
         write_table(self.output_path('table.md'),
                     WHOLE_RUN_HEADER[:2] + ['D/dx', 'particles', 'steps'] +
                     WHOLE_RUN_HEADER[2:], rows)
@@ -1739,6 +1740,16 @@ class StudyResolution(StudyVariants):
             rows.append(row[:2] + ['%g' % d_dx, res['n_particles'],
                                    res['n_steps']] + row[2:])
         return study_d_dx, done
+
+    def density_effect(self, pair, done, rows):
+        """Appends to ``rows`` the study's comparison of the ``pair``
+        (light, heavy) at each resolution ``done`` has both runs of."""
+        light, heavy = pair
+        for d_dx in sorted({d for _, d in done}):
+            if (light, d_dx) in done and (heavy, d_dx) in done:
+                rows.append(self.difference(
+                    'D/dx = %g: %s − %s' % (d_dx, heavy, light),
+                    done[light, d_dx], done[heavy, d_dx]))
 
     def difference(self, label, first, second):
         """The table row of ``second``'s measures less ``first``'s, each a

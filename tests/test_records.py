@@ -340,14 +340,15 @@ def whole_run_rows(table, name, own):
 
 def synthetic_study_run(path, lacey, speed=3, density=1050, guard=None,
                         scheme_guard=None, relabelled_sd=None, n_frames=None,
-                        mean_up=1.0, d_dx=5):
+                        mean_up=1.0, d_dx=5, densities=None):
     """A made-up completed run of a paddle case of the study to 11 s: Lacey
     index ``lacey`` +- 0.1, alternately every 0.5 s, mean height
     ``mean_up``, layering 0.2, none at rest, 0.9 off the floor; ``guard``
     the ``--body-guard`` given, ``scheme_guard`` the form the scheme ran,
     ``relabelled_sd`` the Lacey index's relabelling s.d. (none by
     default, as in the older runs), ``n_frames`` the ``--n-frames`` given
-    (none by default), at resolution ``d_dx``."""
+    (none by default), at resolution ``d_dx``; ``densities`` the
+    ``--densities`` of a mixed population."""
     import os
     import subprocess
     head = subprocess.run(['git', 'rev-parse', 'HEAD'], cwd=ROOT,
@@ -361,7 +362,8 @@ def synthetic_study_run(path, lacey, speed=3, density=1050, guard=None,
            'parameters': dict(stirrer='paddle', speed=float(speed),
                               density=float(density), lid=True,
                               body_guard=guard, n_frames=n_frames,
-                              d_dx=float(d_dx), **fast),
+                              d_dx=float(d_dx), densities=densities,
+                              **fast),
            'scheme': {'body_guard': scheme_guard or guard or 'proximity'},
            'errors': {'final_lacey_index': lacey,
                       'mean_lacey_last_quarter': lacey,
@@ -694,9 +696,10 @@ def test_study_resolution_sets_other_resolutions_beside_the_study(
         tmp_path, monkeypatch, automate):
     """``StudyResolution``: the study's 1 and 3 m/s cases of densities
     1050 and 2500 at D/dx = 4 and 6 and its 5 m/s ones at D/dx = 4, the
-    study's options otherwise; its table sets each beside the study's run (D/dx =
-    5) with their difference, and gives the density's effect at each speed
-    and resolution that has both runs."""
+    mixed population at 1 m/s at D/dx = 4 and 6 and at 3 m/s at D/dx = 4,
+    the study's options otherwise; its table sets each beside the study's
+    run (D/dx = 5) with their difference, and gives the density's effect at
+    each speed and resolution that has both runs of a pair."""
     monkeypatch.setattr(automate, 'RECORD_DIR', str(tmp_path / 'records'))
     problem = automate.StudyResolution(str(tmp_path / 'outputs'),
                                        str(tmp_path / 'figures'))
@@ -714,20 +717,31 @@ def test_study_resolution_sets_other_resolutions_beside_the_study(
         ('paddle_rho_2500_v3_d_dx_4', dict(d_dx=4)),
         ('paddle_rho_2500_v3_d_dx_6', dict(d_dx=6)),
         ('paddle_rho_1050_v5_d_dx_4', dict(d_dx=4)),
-        ('paddle_rho_2500_v5_d_dx_4', dict(d_dx=4))]
+        ('paddle_rho_2500_v5_d_dx_4', dict(d_dx=4)),
+        ('paddle_mixed_1050_2500_v1_d_dx_4', dict(d_dx=4)),
+        ('paddle_mixed_1050_2500_v1_d_dx_6', dict(d_dx=6)),
+        ('paddle_mixed_1050_2500_v3_d_dx_4', dict(d_dx=4))]
     # The 5 m/s cases, at c0 = 100 m/s, on both cores as in the study.
-    assert all(c.job_info == (automate.JOB if k < 8 else
-                              dict(n_core=2, n_thread=2)) and
+    assert all(c.job_info == (dict(n_core=2, n_thread=2) if k in (8, 9)
+                              else automate.JOB) and
                c.command.endswith('--body-guard=surface --d-dx=%d' % n)
                for k, (c, n) in enumerate(zip(problem.cases,
-                                              (4, 6) * 4 + (4, 4))))
-    assert all('--openmp' in c.command for c in problem.cases[8:])
+                                              (4, 6) * 4 + (4, 4, 4, 6, 4))))
+    assert ['--openmp' in c.command for c in problem.cases] == \
+        [False] * 8 + [True] * 2 + [False] * 3
     sims = tmp_path / 'outputs' / 'stirred_tank_study'
     for density, mean_up in ((1050, 0.8), (2500, 0.2)):
         for speed in (1, 3, 5):
             synthetic_study_run(str(sims / ('paddle_rho_%d_v%d' % (
                 density, speed))), 0.9, speed=speed, density=density,
                 guard='surface', relabelled_sd=0.15, mean_up=mean_up)
+    synthetic_study_run(str(sims / 'paddle_mixed_1050_2500_v1'), 0.7,
+                        speed=1, densities='1050,2500', guard='surface',
+                        relabelled_sd=0.15, mean_up=0.5)
+    # The mixed population's finer run at 1 m/s, 0.2 m higher.
+    synthetic_study_run(problem.cases[11].input_path(), 0.7, speed=1,
+                        densities='1050,2500', guard='surface',
+                        relabelled_sd=0.15, mean_up=0.7, d_dx=6)
     # At 3 m/s only the 1050 run at D/dx = 4, 0.2 m lower.
     synthetic_study_run(problem.cases[4].input_path(), 0.9, guard='surface',
                         relabelled_sd=0.15, mean_up=0.6, d_dx=4)
@@ -765,7 +779,14 @@ def test_study_resolution_sets_other_resolutions_beside_the_study(
         "paddle_rho_1050_v5, the study's", 'paddle_rho_1050_v5_d_dx_4',
         "paddle_rho_2500_v5, the study's", 'paddle_rho_2500_v5_d_dx_4',
         'paddle_rho_2500_v5: D/dx = 4 − 5',
-        'D/dx = 5: paddle_rho_2500_v5 − paddle_rho_1050_v5']
+        'D/dx = 5: paddle_rho_2500_v5 − paddle_rho_1050_v5',
+        # One case, whose densities separate within the run: no density
+        # rows.
+        "paddle_mixed_1050_2500_v1, the study's",
+        'paddle_mixed_1050_2500_v1_d_dx_4', 'paddle_mixed_1050_2500_v1_d_dx_6',
+        'paddle_mixed_1050_2500_v1: D/dx = 6 − 5',
+        "paddle_mixed_1050_2500_v3, the study's",
+        'paddle_mixed_1050_2500_v3_d_dx_4']
     assert rows[0][1:7] == ['run (%s)' % rows[0][1][5:12], '5', '2500',
                             '75000', '4000', '0.90 ± 0.10 (0.04)']
     assert rows[1][1:3] == ['not run', '4']
@@ -785,8 +806,11 @@ def test_study_resolution_sets_other_resolutions_beside_the_study(
     assert rows[15][1:3] == ['not run', '4'] and rows[17][9] == '-0.60'
     assert rows[19][1:3] == ['not run', '4'] and rows[21][2] == '4'
     assert rows[22][9] == '+0.10' and rows[23][9] == '-0.60'
+    assert rows[25][1:3] == ['not run', '4'] and rows[26][2] == '6'
+    assert rows[27][9] == '+0.20'
+    assert [r[1] for r in rows[28:]] == ['not run'] * 2
     assert (tmp_path / 'records' / 'study_resolution' /
             'paddle_rho_1050_v1_d_dx_6.json').exists()
     assert all((tmp_path / 'figures' / 'study_resolution' /
                 ('mixing_vs_time_%s.png' % v)).exists()
-               for v in ('v1', 'v3', 'v5'))
+               for v in ('v1', 'v3', 'v5', 'mixed_v1', 'mixed_v3'))
