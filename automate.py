@@ -1653,8 +1653,9 @@ class StudyResolution(StudyVariants):
     water keeps off the floor, and 2500, which settle into a bed, run to
     11 s at other D/dx with the study's options otherwise, beside the
     study's runs (D/dx = 5): at 1 and 3 m/s at D/dx = 4 and 6, at 5 m/s at
-    D/dx = 4; and the mixed population, whose two densities separate within
+    D/dx = 4; the mixed population, whose two densities separate within
     one run (its layering), at 1 m/s at D/dx = 4 and 6 and at 3 m/s at
+    D/dx = 4; and the size ratio, whose two sizes do not, at 1 m/s at
     D/dx = 4 (``compared``: each group of cases, a pair of densities or one
     case, and its resolutions). ``table.md`` gives each run's last-quarter
     measures (:func:`last_quarter`), each run's change from the study's run
@@ -1662,7 +1663,8 @@ class StudyResolution(StudyVariants):
     each speed and resolution, each in standard errors and chance spreads
     (:func:`difference_row`); ``mixing_vs_time_v1.png``, ``_v3.png`` and
     ``_v5.png`` the mixing series of each speed's pair,
-    ``mixing_vs_time_mixed_v1.png`` and ``_v3.png`` the mixed population's.
+    ``mixing_vs_time_<case>.png`` those of a one-case group (``<case>``
+    without ``paddle_``).
     :class:`StirredTankResolution` runs a 3 m/s case to 2 s at D/dx = 4 to
     10; this problem runs whole cases, at the cost of resolutions near the
     study's (particles times steps: 1.65 times the study's at D/dx = 6, 2.6
@@ -1672,7 +1674,8 @@ class StudyResolution(StudyVariants):
                 ('paddle_rho_1050_v3', 'paddle_rho_2500_v3'): (4, 6),
                 ('paddle_rho_1050_v5', 'paddle_rho_2500_v5'): (4,),
                 ('paddle_mixed_1050_2500_v1',): (4, 6),
-                ('paddle_mixed_1050_2500_v3',): (4,)}
+                ('paddle_mixed_1050_2500_v3',): (4,),
+                ('paddle_size_ratio_1.2_v1',): (4,)}
     panels = (('lacey', 'Lacey index'),
               ('mean_up', "disks' mean height [m]"),
               ('suspended', 'off the floor'), ('resting', 'at rest'))
@@ -1701,10 +1704,10 @@ class StudyResolution(StudyVariants):
                             done[name, study_d_dx], done[name, n]))
             if len(group) == 2:
                 self.density_effect(group, done, rows)
-            speed = group[0].rsplit('_', 1)[1]
-            mixed = '' if len(group) == 2 else 'mixed_'
+            figure = group[0].rsplit('_', 1)[1] if len(group) == 2 else \
+                group[0].replace('paddle_', '')
             plot_mixing_series(series, self.panels, self.output_path(
-                'mixing_vs_time_%s%s.png' % (mixed, speed)), height=9)
+                'mixing_vs_time_%s.png' % figure), height=9)
         write_table(self.output_path('table.md'),
                     WHOLE_RUN_HEADER[:2] + ['D/dx', 'particles', 'steps'] +
                     WHOLE_RUN_HEADER[2:], rows)
