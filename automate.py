@@ -1676,7 +1676,7 @@ class StudyResolution(StudyVariants):
                 ('paddle_mixed_1050_2500_v1',): (4, 6),
                 ('paddle_mixed_1050_2500_v3',): (4,),
                 ('paddle_size_ratio_1.2_v1',): (4,)}
-    panels = (('lacey', 'Lacey index'),
+    panels = (('lacey', 'Lacey index'), ('layering', 'layering'),
               ('mean_up', "disks' mean height [m]"),
               ('suspended', 'off the floor'), ('resting', 'at rest'))
 
@@ -1707,7 +1707,7 @@ class StudyResolution(StudyVariants):
             figure = group[0].rsplit('_', 1)[1] if len(group) == 2 else \
                 group[0].replace('paddle_', '')
             plot_mixing_series(series, self.panels, self.output_path(
-                'mixing_vs_time_%s.png' % figure), height=9)
+                'mixing_vs_time_%s.png' % figure), height=11)
         write_table(self.output_path('table.md'),
                     WHOLE_RUN_HEADER[:2] + ['D/dx', 'particles', 'steps'] +
                     WHOLE_RUN_HEADER[2:], rows)
