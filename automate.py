@@ -1655,8 +1655,8 @@ class StudyResolution(StudyVariants):
     study's runs (D/dx = 5): at 1 and 3 m/s at D/dx = 4 and 6, at 5 m/s at
     D/dx = 4; the mixed population, whose two densities separate within
     one run (its layering), at 1 m/s at D/dx = 4 and 6 and at 3 m/s at
-    D/dx = 4; and the size ratio, whose two sizes do not, at 1 m/s at
-    D/dx = 4 (``compared``: each group of cases, a pair of densities or one
+    D/dx = 4; and the size ratio, whose two sizes end mixed in height in
+    the study's run, at 1 m/s at D/dx = 4 (``compared``: each group of cases, a pair of densities or one
     case, and its resolutions). ``table.md`` gives each run's last-quarter
     measures (:func:`last_quarter`), each run's change from the study's run
     of its case, and for a pair the density's effect (2500 less 1050) at
