@@ -1705,8 +1705,9 @@ class StudyResolution(StudyVariants):
                             done[name, study_d_dx], done[name, n]))
             if len(group) == 2:
                 self.density_effect(group, done, rows)
-            figure = group[0].rsplit('_', 1)[1] if len(group) == 2 else \
-                group[0].replace('paddle_', '')
+                figure = group[0].rsplit('_', 1)[1]    # the speed
+            else:
+                figure = group[0].replace('paddle_', '')
             plot_mixing_series(series, self.panels, self.output_path(
                 'mixing_vs_time_%s.png' % figure), height=11)
         write_table(self.output_path('table.md'),
