@@ -1655,9 +1655,11 @@ class StudyResolution(StudyVariants):
     study's runs (D/dx = 5): at 1 and 3 m/s at D/dx = 4 and 6, at 5 m/s at
     D/dx = 4; the mixed population, whose two densities separate within
     one run (its layering), at 1 m/s at D/dx = 4 and 6 and at 3 m/s at
-    D/dx = 4; and the size ratio, whose two sizes end mixed in height in
-    the study's run, at 1 m/s at D/dx = 4 and 6 (``compared``: each group
-    of cases, a pair of densities or one case, and its resolutions).
+    D/dx = 4; the size ratio, whose two sizes end mixed in height in the
+    study's run, at 1 m/s at D/dx = 4 and 6; density 1500, whose bed the
+    strokes keep stirring in the study's runs, at 1 and 3 m/s at D/dx = 4;
+    and the impeller at 1 m/s at D/dx = 4 (``compared``: each
+    group of cases, a pair of densities or one case, and its resolutions).
     ``table.md`` gives each run's last-quarter
     measures (:func:`last_quarter`), each run's change from the study's run
     of its case, and for a pair the density's effect (2500 less 1050) at
@@ -1676,7 +1678,10 @@ class StudyResolution(StudyVariants):
                 ('paddle_rho_1050_v5', 'paddle_rho_2500_v5'): (4,),
                 ('paddle_mixed_1050_2500_v1',): (4, 6),
                 ('paddle_mixed_1050_2500_v3',): (4,),
-                ('paddle_size_ratio_1.2_v1',): (4, 6)}
+                ('paddle_size_ratio_1.2_v1',): (4, 6),
+                ('paddle_rho_1500_v1',): (4,),
+                ('paddle_rho_1500_v3',): (4,),
+                ('impeller_rho_1050_v1',): (4,)}
     panels = (('lacey', 'Lacey index'), ('layering', 'layering'),
               ('mean_up', "disks' mean height [m]"),
               ('suspended', 'off the floor'), ('resting', 'at rest'))
