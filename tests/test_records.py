@@ -734,7 +734,8 @@ def test_study_resolution_sets_other_resolutions_beside_the_study(
                               else automate.JOB) and
                c.command.endswith('--body-guard=surface --d-dx=%d' % n)
                for k, (c, n) in enumerate(zip(
-                   problem.cases, (4, 6) * 4 + (4, 4) + (4, 6, 4) + (4, 6) + (4,) * 4)))
+                   problem.cases,
+                   (4, 6) * 4 + (4, 4) + (4, 6, 4) + (4, 6) + (4,) * 4)))
     assert ['--openmp' in c.command for c in problem.cases] == \
         [False] * 8 + [True] * 2 + [False] * 9
     sims = tmp_path / 'outputs' / 'stirred_tank_study'
