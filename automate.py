@@ -1658,7 +1658,7 @@ class StudyResolution(StudyVariants):
     D/dx = 4; the size ratio, whose two sizes end mixed in height in the
     study's run, at 1 m/s at D/dx = 4 and 6; density 1500, whose bed the
     strokes keep stirring in the study's runs, at 1 and 3 m/s at D/dx = 4;
-    and the impeller at 1 and 3 m/s at D/dx = 4 (``compared``: each
+    and the impeller at 1 and 3 m/s at D/dx = 4 and 6 (``compared``: each
     group of cases, a pair of densities or one case, and its resolutions).
     ``table.md`` gives each run's last-quarter
     measures (:func:`last_quarter`), each run's change from the study's run
@@ -1681,8 +1681,8 @@ class StudyResolution(StudyVariants):
                 ('paddle_size_ratio_1.2_v1',): (4, 6),
                 ('paddle_rho_1500_v1',): (4,),
                 ('paddle_rho_1500_v3',): (4,),
-                ('impeller_rho_1050_v1',): (4,),
-                ('impeller_rho_1050_v3',): (4,)}
+                ('impeller_rho_1050_v1',): (4, 6),
+                ('impeller_rho_1050_v3',): (4, 6)}
     panels = (('lacey', 'Lacey index'), ('layering', 'layering'),
               ('mean_up', "disks' mean height [m]"),
               ('suspended', 'off the floor'), ('resting', 'at rest'))
