@@ -1657,7 +1657,7 @@ class StudyResolution(StudyVariants):
     one run (its layering), at 1 m/s at D/dx = 4 and 6 and at 3 m/s at
     D/dx = 4; the size ratio, whose two sizes end mixed in height in the
     study's run, at 1 m/s at D/dx = 4 and 6; density 1500, whose bed the
-    strokes keep stirring in the study's runs, at 1 and 3 m/s at D/dx = 4;
+    strokes keep stirring in the study's runs, at 1, 3 and 5 m/s at D/dx = 4;
     and the impeller at 1 and 3 m/s at D/dx = 4 and 6 (``compared``: each
     group of cases, a pair of densities or one case, and its resolutions).
     ``table.md`` gives each run's last-quarter
@@ -1681,6 +1681,7 @@ class StudyResolution(StudyVariants):
                 ('paddle_size_ratio_1.2_v1',): (4, 6),
                 ('paddle_rho_1500_v1',): (4,),
                 ('paddle_rho_1500_v3',): (4,),
+                ('paddle_rho_1500_v5',): (4,),
                 ('impeller_rho_1050_v1',): (4, 6),
                 ('impeller_rho_1050_v3',): (4, 6)}
     panels = (('lacey', 'Lacey index'), ('layering', 'layering'),
