@@ -1654,8 +1654,8 @@ class StudyResolution(StudyVariants):
     11 s at other D/dx with the study's options otherwise, beside the
     study's runs (D/dx = 5): at 1 and 3 m/s at D/dx = 4 and 6, at 5 m/s at
     D/dx = 4; the mixed population, whose two densities separate within
-    one run (its layering), at 1 m/s at D/dx = 4 and 6 and at 3 m/s at
-    D/dx = 4; the size ratio, whose two sizes end mixed in height in the
+    one run (its layering), at 1 m/s at D/dx = 4 and 6 and at 3 and 5 m/s
+    at D/dx = 4; the size ratio, whose two sizes end mixed in height in the
     study's run, at 1 m/s at D/dx = 4 and 6; density 1500, whose bed the
     strokes keep stirring in the study's runs, at 1, 3 and 5 m/s at D/dx = 4;
     and the impeller at 1 and 3 m/s at D/dx = 4 and 6 (``compared``: each
@@ -1678,6 +1678,7 @@ class StudyResolution(StudyVariants):
                 ('paddle_rho_1050_v5', 'paddle_rho_2500_v5'): (4,),
                 ('paddle_mixed_1050_2500_v1',): (4, 6),
                 ('paddle_mixed_1050_2500_v3',): (4,),
+                ('paddle_mixed_1050_2500_v5',): (4,),
                 ('paddle_size_ratio_1.2_v1',): (4, 6),
                 ('paddle_rho_1500_v1',): (4,),
                 ('paddle_rho_1500_v3',): (4,),

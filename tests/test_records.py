@@ -696,8 +696,8 @@ def test_study_resolution_sets_other_resolutions_beside_the_study(
         tmp_path, monkeypatch, automate):
     """``StudyResolution``: the study's 1 and 3 m/s cases of densities
     1050 and 2500 at D/dx = 4 and 6 and its 5 m/s ones at D/dx = 4, the
-    mixed population at 1 m/s at D/dx = 4 and 6 and at 3 m/s at D/dx = 4,
-    the size ratio at 1 m/s at D/dx = 4 and 6, density 1500 at 1, 3 and
+    mixed population at 1 m/s at D/dx = 4 and 6 and at 3 and 5 m/s at
+    D/dx = 4, the size ratio at 1 m/s at D/dx = 4 and 6, density 1500 at 1, 3 and
     5 m/s at D/dx = 4 and the impeller at 1 and 3 m/s at D/dx = 4 and 6, the
     study's options otherwise; its table sets each beside the study's run
     (D/dx = 5) with their difference, and gives the density's effect at each
@@ -723,6 +723,7 @@ def test_study_resolution_sets_other_resolutions_beside_the_study(
         ('paddle_mixed_1050_2500_v1_d_dx_4', dict(d_dx=4)),
         ('paddle_mixed_1050_2500_v1_d_dx_6', dict(d_dx=6)),
         ('paddle_mixed_1050_2500_v3_d_dx_4', dict(d_dx=4)),
+        ('paddle_mixed_1050_2500_v5_d_dx_4', dict(d_dx=4)),
         ('paddle_size_ratio_1.2_v1_d_dx_4', dict(d_dx=4)),
         ('paddle_size_ratio_1.2_v1_d_dx_6', dict(d_dx=6)),
         ('paddle_rho_1500_v1_d_dx_4', dict(d_dx=4)),
@@ -733,15 +734,16 @@ def test_study_resolution_sets_other_resolutions_beside_the_study(
         ('impeller_rho_1050_v3_d_dx_4', dict(d_dx=4)),
         ('impeller_rho_1050_v3_d_dx_6', dict(d_dx=6))]
     # The 5 m/s cases, at c0 = 100 m/s, on both cores as in the study.
-    assert all(c.job_info == (dict(n_core=2, n_thread=2) if k in (8, 9, 17)
+    assert all(c.job_info == (dict(n_core=2, n_thread=2) if k in (8, 9, 13, 18)
                               else automate.JOB) and
                c.command.endswith('--body-guard=surface --d-dx=%d' % n)
                for k, (c, n) in enumerate(zip(
                    problem.cases,
-                   (4, 6) * 4 + (4, 4) + (4, 6, 4) + (4, 6) + (4,) * 3 +
+                   (4, 6) * 4 + (4, 4) + (4, 6, 4, 4) + (4, 6) + (4,) * 3 +
                    (4, 6) * 2)))
     assert ['--openmp' in c.command for c in problem.cases] == \
-        [False] * 8 + [True] * 2 + [False] * 7 + [True] + [False] * 4
+        [False] * 8 + [True] * 2 + [False] * 3 + [True] + [False] * 4 + \
+        [True] + [False] * 4
     sims = tmp_path / 'outputs' / 'stirred_tank_study'
     for density, mean_up in ((1050, 0.8), (2500, 0.2)):
         for speed in (1, 3, 5):
@@ -800,6 +802,8 @@ def test_study_resolution_sets_other_resolutions_beside_the_study(
         'paddle_mixed_1050_2500_v1: D/dx = 6 − 5',
         "paddle_mixed_1050_2500_v3, the study's",
         'paddle_mixed_1050_2500_v3_d_dx_4',
+        "paddle_mixed_1050_2500_v5, the study's",
+        'paddle_mixed_1050_2500_v5_d_dx_4',
         "paddle_size_ratio_1.2_v1, the study's",
         'paddle_size_ratio_1.2_v1_d_dx_4', 'paddle_size_ratio_1.2_v1_d_dx_6',
         "paddle_rho_1500_v1, the study's", 'paddle_rho_1500_v1_d_dx_4',
@@ -830,12 +834,13 @@ def test_study_resolution_sets_other_resolutions_beside_the_study(
     assert rows[22][9] == '+0.10' and rows[23][9] == '-0.60'
     assert rows[25][1:3] == ['not run', '4'] and rows[26][2] == '6'
     assert rows[27][9] == '+0.20'
-    assert [r[1] for r in rows[28:]] == ['not run'] * 17
+    assert [r[1] for r in rows[28:]] == ['not run'] * 19
     assert (tmp_path / 'records' / 'study_resolution' /
             'paddle_rho_1050_v1_d_dx_6.json').exists()
     assert all((tmp_path / 'figures' / 'study_resolution' /
                 ('mixing_vs_time_%s.png' % v)).exists()
                for v in ('v1', 'v3', 'v5', 'mixed_1050_2500_v1',
-                         'mixed_1050_2500_v3', 'size_ratio_1.2_v1',
+                         'mixed_1050_2500_v3', 'mixed_1050_2500_v5',
+                         'size_ratio_1.2_v1',
                          'rho_1500_v1', 'rho_1500_v3', 'rho_1500_v5',
                          'impeller_rho_1050_v1', 'impeller_rho_1050_v3'))
