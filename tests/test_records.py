@@ -697,11 +697,11 @@ def test_study_resolution_sets_other_resolutions_beside_the_study(
     """``StudyResolution``: the study's 1 and 3 m/s cases of densities
     1050 and 2500 at D/dx = 4 and 6 and its 5 m/s ones at D/dx = 4, the
     mixed population at 1 m/s at D/dx = 4 and 6 and at 3 and 5 m/s at
-    D/dx = 4, the size ratio at 1 m/s at D/dx = 4 and 6, density 1500 at 1, 3 and
-    5 m/s at D/dx = 4 and the impeller at 1 and 3 m/s at D/dx = 4 and 6, the
-    study's options otherwise; its table sets each beside the study's run
-    (D/dx = 5) with their difference, and gives the density's effect at each
-    speed and resolution that has both runs of a pair."""
+    D/dx = 4, the size ratio at 1 m/s at D/dx = 4 and 6, density 1500 at 1,
+    3 and 5 m/s at D/dx = 4 and the impeller at 1 and 3 m/s at D/dx = 4 and
+    6, the study's options otherwise; its table sets each beside the
+    study's run (D/dx = 5) with their difference, and gives the density's
+    effect at each speed and resolution that has both runs of a pair."""
     monkeypatch.setattr(automate, 'RECORD_DIR', str(tmp_path / 'records'))
     problem = automate.StudyResolution(str(tmp_path / 'outputs'),
                                        str(tmp_path / 'figures'))
