@@ -1772,13 +1772,129 @@ class StudyResolution(StudyVariants):
         return row[:2] + [''] * 3 + row[2:]
 
 
+def power_parts(res, start, end):
+    """A stirred-tank run's mean power over ``start`` <= t <= ``end`` [W/m]:
+    into the fluid, from the fluid's force and torque on the stirrer, and
+    into the disks, from their contacts (:func:`sph_dem.stirrers.
+    stirrer_power` of each), from its stirrer series (a record's thinned)."""
+    from sph_dem.stirrers import stirrer_power
+    st = {k: np.asarray(v) for k, v in res['curves']['stirrer'].items()}
+    window = (st['t'] >= start) & (st['t'] <= end)
+    return tuple(float(np.mean(stirrer_power(
+        st['F_' + part], st['T_' + part], st['v'], st['omega'])[window]))
+        for part in ('fluid', 'particles'))
+
+
+class ImpellerDissipation(StudyVariants):
+    """The impeller's power, which falls by about 30 % from D/dx = 5 (the
+    study) to 6 (:class:`StudyResolution`) at 1 and 3 m/s, against the model
+    fluid's two dissipation terms that scale with the spacing: the
+    artificial viscosity, alpha h c0 / 8, and the delta-SPH diffusion,
+    delta h c0. At D/dx = 6 with the study's alpha = delta = 0.1 both are
+    5/6 of the study's; these runs hold them at the study's, alpha = delta
+    = 0.1 x 6 / 5 = 0.12 (the 3 m/s spin-up, to 2 s, then agrees with the
+    study's within 2 %: docs/stirred_tank.md, "The impeller at D/dx = 6").
+
+    ``table.md`` sets each beside the study's run of its case and the
+    D/dx = 6 run with alpha = delta = 0.1: the last-quarter measures and the
+    stirrer's power into the fluid and the disks over the spin-up (0-2 s)
+    and after it (2-11 s); ``power_vs_time.png`` the power into the fluid
+    in 0.5 s bins. Each run is kept as a record
+    (``docs/records/impeller_dissipation/``)."""
+    d_dx, alpha_delta = 6, 0.12
+    speeds = (1, 3)
+    bin_s = 0.5
+
+    def get_name(self):
+        return 'impeller_dissipation'
+
+    def variants(self, study_runs):
+        return [('impeller_rho_1050_v%d_d_dx_%d_alpha_delta_%g' % (
+            v, self.d_dx, self.alpha_delta), dict(
+                study_runs['impeller_rho_1050_v%d' % v], d_dx=self.d_dx,
+                alpha=self.alpha_delta, delta=self.alpha_delta),
+            'impeller_rho_1050_v%d' % v) for v in self.speeds]
+
+    def compared_runs(self, name, opts, case, case_name):
+        """Run ``name``'s three runs: the study's, StudyResolution's at the
+        same D/dx and its own, each as (label, problem, name, case,
+        options)."""
+        resolution = StudyResolution(self.sim_dir, self.out_dir)
+        at_d_dx = '%s_d_dx_%d' % (case_name, self.d_dx)
+        study_opts = self.study_runs[case_name]
+        return [
+            ("%s, the study's (D/dx = 5)" % case_name,
+             self.study.get_name(), case_name, self.study_run(case_name),
+             study_opts),
+            ('%s, alpha = delta = 0.1' % at_d_dx, resolution.get_name(),
+             at_d_dx, Simulation(resolution.input_path(at_d_dx), ''),
+             dict(study_opts, d_dx=self.d_dx)),
+            (name, self.get_name(), name, case, opts)]
+
+    def run(self):
+        self.make_output_dir()
+        rows, curves = [], []
+        for (name, opts, case_name), case in zip(self.runs, self.cases):
+            for label, problem, run_name, run_case, run_opts in \
+                    self.compared_runs(name, opts, case, case_name):
+                res, source = record_or_results(problem, run_name, run_case,
+                                                opts=run_opts,
+                                                since=self.since)
+                if res is None or res['status'] != 'completed' or \
+                        source.startswith('outdated'):
+                    rows.append([label, '%s, %s' % (source, res['status'])
+                                 if res else not_run(run_case.input_path())]
+                                + [''] * 15)
+                    continue
+                _, quarter = last_quarter(res, source)
+                row = whole_run_row(label, source, res, quarter)
+                scheme = res['scheme']
+                parts = [power_parts(res, a, b) for a, b in
+                         ((0, 2), (2, res['t_final']), (0, res['t_final']))]
+                rows.append(row[:2] + [
+                    '%g' % res['parameters']['d_dx'],
+                    '%g' % scheme['alpha'], '%g' % scheme['delta']] +
+                    row[2:10] + ['%.0f' % p for p in (
+                        parts[0][0], parts[1][0], parts[2][0],
+                        parts[2][1])] + row[10:])
+                curves.append((label, res))
+        write_table(self.output_path('table.md'), WHOLE_RUN_HEADER[:2] + [
+            'D/dx', 'alpha', 'delta'] + WHOLE_RUN_HEADER[2:10] + [
+            'power into the fluid, 0-2 s [W/m]',
+            'power into the fluid, 2 s to the end [W/m]',
+            'power into the fluid, from t = 0 [W/m]',
+            'power into the disks, from t = 0 [W/m]'] +
+            WHOLE_RUN_HEADER[10:], rows)
+        self.plot_power(curves)
+
+    def plot_power(self, curves):
+        """The power into the fluid in ``bin_s`` bins, a panel a speed."""
+        fig, axes = plt.subplots(len(self.speeds), 1, figsize=(6, 6),
+                                 sharex=True)
+        for ax, v in zip(axes, self.speeds):
+            for label, res in curves:
+                if res['parameters']['speed'] != v:
+                    continue
+                edges = np.arange(0.0, res['t_final'] + 1e-9, self.bin_s)
+                means = [power_parts(res, a, b)[0]
+                         for a, b in zip(edges[:-1], edges[1:])]
+                ax.step(edges[1:], means, where='pre', label=label)
+            ax.set_ylabel('power into the fluid [W/m]\n%g m/s' % v)
+            ax.legend(fontsize=6)
+        axes[-1].set_xlabel('t [s]')
+        fig.tight_layout()
+        fig.savefig(self.output_path('power_vs_time.png'), dpi=200)
+        plt.close(fig)
+
+
 PROBLEMS = [PoiseuilleProfile, PoiseuilleErrorVsRunTime, HydrostaticPressure,
             HydrostaticErrorVsRunTime, ChungOoiImpact, KharazObliqueImpact,
             DEMStability, CylinderWaterEntry, SettlingCylinder,
             TwoParticlesSettling, WedgeEntry, FloatingBody, CubeWaterEntry3D,
             CoupledExtremeCases, FastWaterEntry, StirredTankStudy,
             StirredTankResolution, StirredTankSafeguard, StirredTank3D,
-            WallSafeguardRange, PaddleTurn, StudyResolution]
+            WallSafeguardRange, PaddleTurn, StudyResolution,
+            ImpellerDissipation]
 
 SIMULATION_DIR, OUTPUT_DIR = 'outputs', os.path.join('manuscript', 'figures')
 
