@@ -1772,13 +1772,17 @@ class StudyResolution(StudyVariants):
         return row[:2] + [''] * 3 + row[2:]
 
 
-def power_parts(res, start, end):
+def power_parts(res, source, start, end):
     """A stirred-tank run's mean power over ``start`` <= t <= ``end`` [W/m]:
     into the fluid, from the fluid's force and torque on the stirrer, and
     into the disks, from their contacts (:func:`sph_dem.stirrers.
-    stirrer_power` of each), from its stirrer series (a record's thinned)."""
+    stirrer_power` of each), from its stirrer series thinned to every
+    tenth sample, a record's (``source`` 'record') or a run's alike, so that
+    a run's numbers do not change when its outputs are gone."""
     from sph_dem.stirrers import stirrer_power
     st = {k: np.asarray(v) for k, v in res['curves']['stirrer'].items()}
+    if source == 'run':
+        st = {k: v[::RECORD_EVERY] for k, v in st.items()}
     window = (st['t'] >= start) & (st['t'] <= end)
     return tuple(float(np.mean(stirrer_power(
         st['F_' + part], st['T_' + part], st['v'], st['omega'])[window]))
@@ -1798,8 +1802,8 @@ class ImpellerDissipation(StudyVariants):
     ``table.md`` sets each beside the study's run of its case and the
     D/dx = 6 run with alpha = delta = 0.1: the last-quarter measures and the
     stirrer's power into the fluid and the disks over the spin-up (0-2 s)
-    and after it (2-11 s); ``power_vs_time.png`` the power into the fluid
-    in 0.5 s bins. Each run is kept as a record
+    and after it (2-11 s), from every tenth sample (:func:`power_parts`);
+    ``power_vs_time.png`` the power into the fluid in 0.5 s bins. Each run is kept as a record
     (``docs/records/impeller_dissipation/``)."""
     d_dx, alpha_delta = 6, 0.12
     speeds = (1, 3)
@@ -1849,7 +1853,7 @@ class ImpellerDissipation(StudyVariants):
                 _, quarter = last_quarter(res, source)
                 row = whole_run_row(label, source, res, quarter)
                 scheme = res['scheme']
-                parts = [power_parts(res, a, b) for a, b in
+                parts = [power_parts(res, source, a, b) for a, b in
                          ((0, 2), (2, res['t_final']), (0, res['t_final']))]
                 rows.append(row[:2] + [
                     '%g' % res['parameters']['d_dx'],
@@ -1857,7 +1861,7 @@ class ImpellerDissipation(StudyVariants):
                     row[2:10] + ['%.0f' % p for p in (
                         parts[0][0], parts[1][0], parts[2][0],
                         parts[2][1])] + row[10:])
-                curves.append((label, res))
+                curves.append((label, source, res))
         write_table(self.output_path('table.md'), WHOLE_RUN_HEADER[:2] + [
             'D/dx', 'alpha', 'delta'] + WHOLE_RUN_HEADER[2:10] + [
             'power into the fluid, 0-2 s [W/m]',
@@ -1872,15 +1876,16 @@ class ImpellerDissipation(StudyVariants):
         fig, axes = plt.subplots(len(self.speeds), 1, figsize=(6, 6),
                                  sharex=True)
         for ax, v in zip(axes, self.speeds):
-            for label, res in curves:
+            for label, source, res in curves:
                 if res['parameters']['speed'] != v:
                     continue
                 edges = np.arange(0.0, res['t_final'] + 1e-9, self.bin_s)
-                means = [power_parts(res, a, b)[0]
+                means = [power_parts(res, source, a, b)[0]
                          for a, b in zip(edges[:-1], edges[1:])]
-                ax.step(edges[1:], means, where='pre', label=label)
+                ax.stairs(means, edges, label=label)
             ax.set_ylabel('power into the fluid [W/m]\n%g m/s' % v)
-            ax.legend(fontsize=6)
+            if ax.lines:
+                ax.legend(fontsize=6)
         axes[-1].set_xlabel('t [s]')
         fig.tight_layout()
         fig.savefig(self.output_path('power_vs_time.png'), dpi=200)

@@ -844,3 +844,94 @@ def test_study_resolution_sets_other_resolutions_beside_the_study(
                          'size_ratio_1.2_v1',
                          'rho_1500_v1', 'rho_1500_v3', 'rho_1500_v5',
                          'impeller_rho_1050_v1', 'impeller_rho_1050_v3'))
+
+
+def synthetic_impeller_run(path, d_dx, alpha_delta, fluid_power,
+                           speed=3):
+    """A made-up completed impeller run of density 1050 to 11 s, sampled
+    every 0.05 s (every tenth, a record's, every 0.5 s), with scheme
+    alpha = delta = ``alpha_delta``: the fluid's torque on the impeller
+    takes ``fluid_power`` W/m before t = 2 s and twice it from then, the
+    disks' 10 W/m throughout."""
+    import subprocess
+    head = subprocess.run(['git', 'rev-parse', 'HEAD'], cwd=ROOT,
+                          capture_output=True, text=True).stdout.strip()
+    t = [0.05 * k for k in range(221)]
+    rate = 2.0 * speed
+    fluid = [fluid_power * (1 if k < 40 else 2) for k in range(221)]
+    res = {'status': 'completed', 'code_version': head, 'run_time_s': 7000,
+           't_final': 11.0, 'n_particles': 20567, 'n_steps': 91440,
+           'parameters': dict(stirrer='impeller', speed=float(speed),
+                              density=1050.0, body_guard='surface',
+                              d_dx=float(d_dx), alpha=None, delta=None),
+           'scheme': {'body_guard': 'surface', 'alpha': alpha_delta,
+                      'delta': alpha_delta},
+           'errors': {'mean_lacey_last_quarter': 0.9,
+                      'mean_layering_last_quarter': 0.2,
+                      'mean_resting_last_quarter': 0.0,
+                      'final_suspended_fraction': 0.9,
+                      'mean_power_W': 170.0, 'largest_overlap_over_R': 0.0,
+                      'fluid_volume_change_rel': 0.001},
+           'curves': {'mixing': {'t': t, **{k: [0.5] * 221 for k in (
+               'lacey', 'layering', 'mean_up', 'suspended', 'resting')}},
+               'stirrer': {'t': t, 'v': [[0.0, 0.0, 0.0]] * 221,
+                           'omega': [[0.0, 0.0, rate]] * 221,
+                           'F_fluid': [[0.0, 0.0, 0.0]] * 221,
+                           'F_particles': [[0.0, 0.0, 0.0]] * 221,
+                           'T_fluid': [[0.0, 0.0, -p / rate]
+                                       for p in fluid],
+                           'T_particles': [[0.0, 0.0, -10.0 / rate]] * 221}}}
+    os.makedirs(path, exist_ok=True)
+    with open(os.path.join(path, 'results.json'), 'w') as f:
+        json.dump(res, f)
+
+
+def test_impeller_dissipation_runs_d_dx_6_with_the_study_s_terms(
+        tmp_path, monkeypatch, automate):
+    """``ImpellerDissipation``: the study's impeller at 1 and 3 m/s at
+    D/dx = 6 with alpha = delta = 0.12; its table sets each beside the
+    study's run and StudyResolution's at D/dx = 6 with the power into the
+    fluid before and after t = 2 s and into the disks, from every tenth
+    sample."""
+    monkeypatch.setattr(automate, 'RECORD_DIR', str(tmp_path / 'records'))
+    problem = automate.ImpellerDissipation(str(tmp_path / 'outputs'),
+                                           str(tmp_path / 'figures'))
+    problem.setup()
+    study = dict(problem.study._runs())
+    assert [(own, {k: v for k, v in opts.items()
+                   if study[name].get(k, 'unset') != v})
+            for own, opts, name in problem.runs] == [
+        ('impeller_rho_1050_v%d_d_dx_6_alpha_delta_0.12' % v,
+         dict(d_dx=6, alpha=0.12, delta=0.12)) for v in (1, 3)]
+    assert all(c.job_info == automate.JOB for c in problem.cases)
+    sims = tmp_path / 'outputs'
+    synthetic_impeller_run(str(sims / 'stirred_tank_study' /
+                               'impeller_rho_1050_v3'), 5, 0.1, 100.0)
+    synthetic_impeller_run(str(sims / 'study_resolution' /
+                               'impeller_rho_1050_v3_d_dx_6'), 6, 0.1, 50.0)
+    synthetic_impeller_run(problem.cases[1].input_path(), 6, 0.12, 90.0)
+    # A run made with alpha = delta = 0.1 in the place of the 1 m/s run
+    # does not count.
+    synthetic_impeller_run(problem.cases[0].input_path(), 6, 0.1, 90.0,
+                           speed=1)
+    problem.run()
+    rows = [r.split(' | ') for r in (
+        tmp_path / 'figures' / 'impeller_dissipation' / 'table.md')
+        .read_text().splitlines()[2:]]
+    assert [r[0].lstrip('| ') for r in rows] == [
+        "impeller_rho_1050_v1, the study's (D/dx = 5)",
+        'impeller_rho_1050_v1_d_dx_6, alpha = delta = 0.1',
+        'impeller_rho_1050_v1_d_dx_6_alpha_delta_0.12',
+        "impeller_rho_1050_v3, the study's (D/dx = 5)",
+        'impeller_rho_1050_v3_d_dx_6, alpha = delta = 0.1',
+        'impeller_rho_1050_v3_d_dx_6_alpha_delta_0.12']
+    assert rows[0][1] == 'not run'
+    assert rows[2][1] == 'outdated run, completed'
+    # Every tenth sample, t = 0, 0.5, ..., 11 s: 0-2 s has four samples of
+    # the first power and one of twice it, 2-11 s nineteen of twice it.
+    assert [r[2:5] + r[13:17] for r in rows[3:]] == [
+        ['5', '0.1', '0.1', '120', '200', '183', '10'],
+        ['6', '0.1', '0.1', '60', '100', '91', '10'],
+        ['6', '0.12', '0.12', '108', '180', '164', '10']]
+    assert (tmp_path / 'figures' / 'impeller_dissipation' /
+            'power_vs_time.png').exists()
