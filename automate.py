@@ -1803,8 +1803,8 @@ class ImpellerDissipation(StudyVariants):
     D/dx = 6 run with alpha = delta = 0.1: the last-quarter measures and the
     stirrer's power into the fluid and the disks over the spin-up (0-2 s)
     and after it (2-11 s), from every tenth sample (:func:`power_parts`);
-    ``power_vs_time.png`` the power into the fluid in 0.5 s bins. Each run is kept as a record
-    (``docs/records/impeller_dissipation/``)."""
+    ``power_vs_time.png`` the power into the fluid in 0.5 s bins. Each run
+    is kept as a record (``docs/records/impeller_dissipation/``)."""
     d_dx, alpha_delta = 6, 0.12
     speeds = (1, 3)
     bin_s = 0.5
@@ -1819,19 +1819,23 @@ class ImpellerDissipation(StudyVariants):
                 alpha=self.alpha_delta, delta=self.alpha_delta),
             'impeller_rho_1050_v%d' % v) for v in self.speeds]
 
+    def setup(self):
+        super().setup()
+        self.resolution = StudyResolution(self.sim_dir, self.out_dir)
+
     def compared_runs(self, name, opts, case, case_name):
         """Run ``name``'s three runs: the study's, StudyResolution's at the
         same D/dx and its own, each as (label, problem, name, case,
         options)."""
-        resolution = StudyResolution(self.sim_dir, self.out_dir)
         at_d_dx = '%s_d_dx_%d' % (case_name, self.d_dx)
         study_opts = self.study_runs[case_name]
         return [
             ("%s, the study's (D/dx = 5)" % case_name,
              self.study.get_name(), case_name, self.study_run(case_name),
              study_opts),
-            ('%s, alpha = delta = 0.1' % at_d_dx, resolution.get_name(),
-             at_d_dx, Simulation(resolution.input_path(at_d_dx), ''),
+            ('%s, alpha = delta = 0.1' % at_d_dx,
+             self.resolution.get_name(), at_d_dx,
+             Simulation(self.resolution.input_path(at_d_dx), ''),
              dict(study_opts, d_dx=self.d_dx)),
             (name, self.get_name(), name, case, opts)]
 
@@ -1884,7 +1888,7 @@ class ImpellerDissipation(StudyVariants):
                          for a, b in zip(edges[:-1], edges[1:])]
                 ax.stairs(means, edges, label=label)
             ax.set_ylabel('power into the fluid [W/m]\n%g m/s' % v)
-            if ax.lines:
+            if ax.get_legend_handles_labels()[0]:
                 ax.legend(fontsize=6)
         axes[-1].set_xlabel('t [s]')
         fig.tight_layout()
