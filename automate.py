@@ -1800,9 +1800,12 @@ class ImpellerDissipation(StudyVariants):
     study's within 2 %: docs/stirred_tank.md, "The impeller at D/dx = 6").
 
     ``table.md`` sets each beside the study's run of its case and the
-    D/dx = 6 run with alpha = delta = 0.1: the last-quarter measures and the
-    stirrer's power into the fluid and the disks over the spin-up (0-2 s)
-    and after it (2-11 s), from every tenth sample (:func:`power_parts`);
+    D/dx = 6 run with alpha = delta = 0.1: the last-quarter measures, the
+    stirrer's power from all samples and its power into the fluid over the
+    spin-up (0-2 s) and after it (2-11 s), from every tenth sample
+    (:func:`power_parts`; the power into the disks comes in strikes, which
+    every tenth sample misses or counts ten times: its mean from them is
+    not shown);
     ``power_vs_time.png`` the power into the fluid in 0.5 s bins. Each run
     is kept as a record (``docs/records/impeller_dissipation/``)."""
     d_dx, alpha_delta = 6, 0.12
@@ -1852,7 +1855,7 @@ class ImpellerDissipation(StudyVariants):
                         source.startswith('outdated'):
                     rows.append([label, '%s, %s' % (source, res['status'])
                                  if res else not_run(run_case.input_path())]
-                                + [''] * 15)
+                                + [''] * 16)
                     continue
                 _, quarter = last_quarter(res, source)
                 row = whole_run_row(label, source, res, quarter)
@@ -1862,16 +1865,14 @@ class ImpellerDissipation(StudyVariants):
                 rows.append(row[:2] + [
                     '%g' % res['parameters']['d_dx'],
                     '%g' % scheme['alpha'], '%g' % scheme['delta']] +
-                    row[2:10] + ['%.0f' % p for p in (
-                        parts[0][0], parts[1][0], parts[2][0],
-                        parts[2][1])] + row[10:])
+                    row[2:10] + ['%.0f' % fluid for fluid, _ in parts] +
+                    row[10:])
                 curves.append((label, source, res))
         write_table(self.output_path('table.md'), WHOLE_RUN_HEADER[:2] + [
             'D/dx', 'alpha', 'delta'] + WHOLE_RUN_HEADER[2:10] + [
             'power into the fluid, 0-2 s [W/m]',
             'power into the fluid, 2 s to the end [W/m]',
-            'power into the fluid, from t = 0 [W/m]',
-            'power into the disks, from t = 0 [W/m]'] +
+            'power into the fluid, from t = 0 [W/m]'] +
             WHOLE_RUN_HEADER[10:], rows)
         self.plot_power(curves)
 

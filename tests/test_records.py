@@ -891,8 +891,7 @@ def test_impeller_dissipation_runs_d_dx_6_with_the_study_s_terms(
     """``ImpellerDissipation``: the study's impeller at 1 and 3 m/s at
     D/dx = 6 with alpha = delta = 0.12; its table sets each beside the
     study's run and StudyResolution's at D/dx = 6 with the power into the
-    fluid before and after t = 2 s and into the disks, from every tenth
-    sample."""
+    fluid before and after t = 2 s, from every tenth sample."""
     monkeypatch.setattr(automate, 'RECORD_DIR', str(tmp_path / 'records'))
     problem = automate.ImpellerDissipation(str(tmp_path / 'outputs'),
                                            str(tmp_path / 'figures'))
@@ -929,9 +928,9 @@ def test_impeller_dissipation_runs_d_dx_6_with_the_study_s_terms(
     assert rows[2][1] == 'outdated run, completed'
     # Every tenth sample, t = 0, 0.5, ..., 11 s: 0-2 s has four samples of
     # the first power and one of twice it, 2-11 s nineteen of twice it.
-    assert [r[2:5] + r[13:17] for r in rows[3:]] == [
-        ['5', '0.1', '0.1', '120', '200', '183', '10'],
-        ['6', '0.1', '0.1', '60', '100', '91', '10'],
-        ['6', '0.12', '0.12', '108', '180', '164', '10']]
+    assert [r[2:5] + r[12:16] for r in rows[3:]] == [
+        ['5', '0.1', '0.1', '170', '120', '200', '183'],
+        ['6', '0.1', '0.1', '170', '60', '100', '91'],
+        ['6', '0.12', '0.12', '170', '108', '180', '164']]
     assert (tmp_path / 'figures' / 'impeller_dissipation' /
             'power_vs_time.png').exists()
