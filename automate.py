@@ -1772,21 +1772,23 @@ class StudyResolution(StudyVariants):
         return row[:2] + [''] * 3 + row[2:]
 
 
-def power_parts(res, source, start, end):
-    """A stirred-tank run's mean power over ``start`` <= t <= ``end`` [W/m]:
-    into the fluid, from the fluid's force and torque on the stirrer, and
-    into the disks, from their contacts (:func:`sph_dem.stirrers.
-    stirrer_power` of each), from its stirrer series thinned to every
-    tenth sample, a record's (``source`` 'record') or a run's alike, so that
-    a run's numbers do not change when its outputs are gone."""
+def fluid_power(res, source):
+    """A stirred-tank run's power into the fluid [W/m], from the fluid's
+    force and torque on the stirrer (:func:`sph_dem.stirrers.
+    stirrer_power`), as ``(t, power)`` at every tenth sample, a record's
+    (``source`` 'record') or a run's alike, so that a run's numbers do not
+    change when its outputs are gone."""
     from sph_dem.stirrers import stirrer_power
     st = {k: np.asarray(v) for k, v in res['curves']['stirrer'].items()}
     if source == 'run':
         st = {k: v[::RECORD_EVERY] for k, v in st.items()}
-    window = (st['t'] >= start) & (st['t'] <= end)
-    return tuple(float(np.mean(stirrer_power(
-        st['F_' + part], st['T_' + part], st['v'], st['omega'])[window]))
-        for part in ('fluid', 'particles'))
+    return st['t'], stirrer_power(st['F_fluid'], st['T_fluid'], st['v'],
+                                  st['omega'])
+
+
+def window_mean(t, values, start, end):
+    """Mean of ``values`` sampled at ``t`` over ``start`` <= t <= ``end``."""
+    return float(np.mean(values[(t >= start) & (t <= end)]))
 
 
 class ImpellerDissipation(StudyVariants):
@@ -1803,7 +1805,7 @@ class ImpellerDissipation(StudyVariants):
     D/dx = 6 run with alpha = delta = 0.1: the last-quarter measures, the
     stirrer's power from all samples and its power into the fluid over the
     spin-up (0-2 s) and after it (2-11 s), from every tenth sample
-    (:func:`power_parts`; the power into the disks comes in strikes, which
+    (:func:`fluid_power`; the power into the disks comes in strikes, which
     every tenth sample misses or counts ten times: its mean from them is
     not shown);
     ``power_vs_time.png`` the power into the fluid in 0.5 s bins. Each run
@@ -1860,14 +1862,16 @@ class ImpellerDissipation(StudyVariants):
                 _, quarter = last_quarter(res, source)
                 row = whole_run_row(label, source, res, quarter)
                 scheme = res['scheme']
-                parts = [power_parts(res, source, a, b) for a, b in
-                         ((0, 2), (2, res['t_final']), (0, res['t_final']))]
+                t, power = fluid_power(res, source)
                 rows.append(row[:2] + [
                     '%g' % res['parameters']['d_dx'],
                     '%g' % scheme['alpha'], '%g' % scheme['delta']] +
-                    row[2:10] + ['%.0f' % fluid for fluid, _ in parts] +
+                    row[2:10] + ['%.0f' % window_mean(t, power, a, b)
+                                 for a, b in ((0, 2), (2, res['t_final']),
+                                              (0, res['t_final']))] +
                     row[10:])
-                curves.append((label, source, res))
+                curves.append((label, res['parameters']['speed'],
+                               res['t_final'], t, power))
         write_table(self.output_path('table.md'), WHOLE_RUN_HEADER[:2] + [
             'D/dx', 'alpha', 'delta'] + WHOLE_RUN_HEADER[2:10] + [
             'power into the fluid, 0-2 s [W/m]',
@@ -1881,13 +1885,12 @@ class ImpellerDissipation(StudyVariants):
         fig, axes = plt.subplots(len(self.speeds), 1, figsize=(6, 6),
                                  sharex=True)
         for ax, v in zip(axes, self.speeds):
-            for label, source, res in curves:
-                if res['parameters']['speed'] != v:
+            for label, speed, t_final, t, power in curves:
+                if speed != v:
                     continue
-                edges = np.arange(0.0, res['t_final'] + 1e-9, self.bin_s)
-                means = [power_parts(res, source, a, b)[0]
-                         for a, b in zip(edges[:-1], edges[1:])]
-                ax.stairs(means, edges, label=label)
+                edges = np.arange(0.0, t_final + 1e-9, self.bin_s)
+                ax.stairs([window_mean(t, power, a, b) for a, b in
+                           zip(edges[:-1], edges[1:])], edges, label=label)
             ax.set_ylabel('power into the fluid [W/m]\n%g m/s' % v)
             if ax.get_legend_handles_labels()[0]:
                 ax.legend(fontsize=6)
