@@ -624,6 +624,15 @@ def test_safeguard_range_check_sets_each_case_beside_its_wider_range(
     assert len(rows) == 2 + 2 * len(problem.cases_run)
 
 
+def variant_changes(problem):
+    """Each run of a set-up ``StudyVariants`` problem as (name, the options
+    it changes from the study's run of its case)."""
+    study = dict(problem.study._runs())
+    return [(own, {k: v for k, v in opts.items()
+                   if study[name].get(k, 'unset') != v})
+            for own, opts, name in problem.runs]
+
+
 def test_paddle_turn_trials_change_only_the_turn_and_the_barrier(
         tmp_path, monkeypatch, automate):
     """``PaddleTurn``: each trial is the study's size-ratio case with the
@@ -635,11 +644,7 @@ def test_paddle_turn_trials_change_only_the_turn_and_the_barrier(
     problem = automate.PaddleTurn(str(tmp_path / 'sims'),
                                   str(tmp_path / 'out'))
     problem.setup()
-    study = dict(problem.study._runs())
-    changes = {name: {k: v for k, v in opts.items()
-                      if study[case].get(k, 'unset') != v}
-               for name, opts, case in problem.runs}
-    assert changes == {
+    assert dict(variant_changes(problem)) == {
         'size_ratio_1.2_v3_turn_3.3_repulsion_0.833':
             dict(paddle_turn=3.3, repulsion=0.833),
         'size_ratio_1.2_v3_turn_3.3_c0_100':
@@ -706,10 +711,7 @@ def test_study_resolution_sets_other_resolutions_beside_the_study(
     problem = automate.StudyResolution(str(tmp_path / 'outputs'),
                                        str(tmp_path / 'figures'))
     problem.setup()
-    study = dict(problem.study._runs())
-    assert [(own, {k: v for k, v in opts.items()
-                   if study[name].get(k, 'unset') != v})
-            for own, opts, name in problem.runs] == [
+    assert variant_changes(problem) == [
         ('paddle_rho_1050_v1_d_dx_4', dict(d_dx=4)),
         ('paddle_rho_1050_v1_d_dx_6', dict(d_dx=6)),
         ('paddle_rho_2500_v1_d_dx_4', dict(d_dx=4)),
@@ -896,10 +898,7 @@ def test_impeller_dissipation_runs_d_dx_6_with_the_study_s_terms(
     problem = automate.ImpellerDissipation(str(tmp_path / 'outputs'),
                                            str(tmp_path / 'figures'))
     problem.setup()
-    study = dict(problem.study._runs())
-    assert [(own, {k: v for k, v in opts.items()
-                   if study[name].get(k, 'unset') != v})
-            for own, opts, name in problem.runs] == [
+    assert variant_changes(problem) == [
         ('impeller_rho_1050_v%d_d_dx_6_alpha_delta_0.12' % v,
          dict(d_dx=6, alpha=0.12, delta=0.12)) for v in (1, 3)]
     assert all(c.job_info == automate.JOB for c in problem.cases)
