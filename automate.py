@@ -1900,6 +1900,128 @@ class ImpellerDissipation(StudyVariants):
         plt.close(fig)
 
 
+class ImpellerCaughtDisk(StudyVariants):
+    """The 1 m/s impeller at D/dx = 6 (:class:`ImpellerDissipation`) puts
+    about half the study's power into the fluid over 3-7 s, with the
+    h-scaled dissipation held at the study's. The study's runs kept no
+    series of the flow at the blades; these runs keep them (the impeller
+    series of ``results.json``, :func:`sph_dem.analysis.impeller_flow`, at
+    every output): the study's case again to 7 s (D/dx = 5), and the case
+    at D/dx = 7 with alpha = delta = 0.14 (alpha h c0 / 8 and delta h c0 at
+    the study's) to 6 s. The D/dx = 6 run comes from ImpellerDissipation
+    (its outputs post-processed again for the series).
+
+    ``table.md`` gives each run's means over windows of time: the power into
+    the fluid (every tenth sample, :func:`fluid_power`), the fluid's
+    rotation rate inside the blades' circle against the impeller's, its
+    torque on each stretch of the blades and the distance of the disk
+    nearest the shaft (over the outputs in the window);
+    ``caught_disk.png`` the power in 0.5 s bins, the torque on the stretch
+    0.3-0.4 m and that distance against time. Each run is kept as a record
+    (``docs/records/impeller_caught_disk/``)."""
+    trials = {'impeller_rho_1050_v1_tf_7': dict(tf=7),
+              'impeller_rho_1050_v1_d_dx_7_alpha_delta_0.14_tf_6': dict(
+                  d_dx=7, alpha=0.14, delta=0.14, tf=6)}
+    windows = ((1, 2), (2, 3), (3, 5), (5, 7), (7, 9), (9, 11))
+    bin_s = 0.5
+    blade_radius = 0.45
+
+    def get_name(self):
+        return 'impeller_caught_disk'
+
+    def variants(self, study_runs):
+        return [(name, dict(study_runs['impeller_rho_1050_v1'], **changes),
+                 'impeller_rho_1050_v1')
+                for name, changes in self.trials.items()]
+
+    def setup(self):
+        super().setup()
+        self.dissipation = ImpellerDissipation(self.sim_dir, self.out_dir)
+        self.dissipation.setup()
+
+    def compared_runs(self):
+        """(label, problem, name, case, options) of each run: these two and
+        ImpellerDissipation's at 1 m/s."""
+        d = self.dissipation
+        (name, opts, _), case = next(
+            (run, case) for run, case in zip(d.runs, d.cases)
+            if run[2] == 'impeller_rho_1050_v1')
+        runs = [(n, self.get_name(), n, c, o)
+                for (n, o, _), c in zip(self.runs, self.cases)]
+        return runs[:1] + [(name, d.get_name(), name, case, opts)] + runs[1:]
+
+    @staticmethod
+    def band_names(series):
+        return [k for k in series if k.startswith('T_fluid_')]
+
+    def run(self):
+        self.make_output_dir()
+        rows, curves = [], []
+        for label, problem, name, case, opts in self.compared_runs():
+            res, source = record_or_results(problem, name, case, opts=opts,
+                                            since=self.since)
+            if res is None or res['status'] != 'completed' or \
+                    source.startswith('outdated'):
+                rows.append([label, '%s, %s' % (source, res['status'])
+                             if res else not_run(case.input_path())])
+                continue
+            if 'impeller' not in res['curves']:
+                rows.append([label, '%s without the impeller series (run '
+                             'its --post-process)' % source])
+                continue
+            t, power = fluid_power(res, source)
+            series = {k: np.asarray(v)
+                      for k, v in res['curves']['impeller'].items()}
+            bands = self.band_names(series)
+            for a, b in self.windows:
+                if a >= res['t_final']:
+                    break
+                b = min(b, res['t_final'])
+                out = (series['t'] >= a) & (series['t'] <= b)
+                rows.append([label, source, '%g-%g s' % (a, b),
+                             '%.0f' % window_mean(t, power, a, b),
+                             '%.3f' % np.mean(series['fluid_rate_inside'][out]
+                                              / series['omega'][out])] +
+                            ['%.1f' % np.mean(series[k][out]) for k in bands] +
+                            ['%.3f' % np.mean(series['nearest_disk_r'][out]),
+                             '%d/%d' % (np.count_nonzero(
+                                 series['nearest_disk_r'][out] <
+                                 self.blade_radius), np.count_nonzero(out))])
+            curves.append((label, res['t_final'], t, power, series))
+        bands = self.band_names(curves[0][4]) if curves else []
+        write_table(self.output_path('table.md'), [
+            'run', 'source', 'window', 'power into the fluid [W/m]',
+            "fluid's rotation inside the blades' circle / impeller's"] + [
+            'torque on the blades, r = %s [N m/m]' % k[len('T_fluid_'):]
+            for k in bands] + [
+            "nearest disk's distance from the shaft [m]",
+            "outputs with a disk's centre inside the blades' circle"], rows)
+        self.plot(curves)
+
+    def plot(self, curves):
+        fig, axes = plt.subplots(3, 1, figsize=(6, 7), sharex=True)
+        for label, t_final, t, power, series in curves:
+            edges = np.arange(0.0, t_final + 1e-9, self.bin_s)
+            line = axes[0].stairs([window_mean(t, power, a, b) for a, b in
+                                   zip(edges[:-1], edges[1:])], edges,
+                                  label=label)
+            colour = line.get_edgecolor()
+            axes[1].plot(series['t'], series['T_fluid_0.3-0.4m'], '.-',
+                         color=colour, ms=3)
+            axes[2].plot(series['t'], series['nearest_disk_r'], '.-',
+                         color=colour, ms=3)
+        axes[0].set_ylabel('power into\nthe fluid [W/m]')
+        axes[0].legend(fontsize=6)
+        axes[1].set_ylabel('torque on the blades\nat r = 0.3-0.4 m [N m/m]')
+        axes[2].axhspan(0.0, self.blade_radius, color='0.9')
+        axes[2].set_ylabel("nearest disk's\ndistance from the shaft [m]")
+        axes[2].set_ylim(0.0, 1.0)
+        axes[2].set_xlabel('t [s]')
+        fig.tight_layout()
+        fig.savefig(self.output_path('caught_disk.png'), dpi=200)
+        plt.close(fig)
+
+
 PROBLEMS = [PoiseuilleProfile, PoiseuilleErrorVsRunTime, HydrostaticPressure,
             HydrostaticErrorVsRunTime, ChungOoiImpact, KharazObliqueImpact,
             DEMStability, CylinderWaterEntry, SettlingCylinder,
@@ -1907,7 +2029,7 @@ PROBLEMS = [PoiseuilleProfile, PoiseuilleErrorVsRunTime, HydrostaticPressure,
             CoupledExtremeCases, FastWaterEntry, StirredTankStudy,
             StirredTankResolution, StirredTankSafeguard, StirredTank3D,
             WallSafeguardRange, PaddleTurn, StudyResolution,
-            ImpellerDissipation]
+            ImpellerDissipation, ImpellerCaughtDisk]
 
 SIMULATION_DIR, OUTPUT_DIR = 'outputs', os.path.join('manuscript', 'figures')
 

@@ -38,7 +38,10 @@ segregation; the Lacey grid is 10 x 8 cells over the tank up to twice the
 height of the interface between the populations at the start), the
 stirrer's force, torque and power, and the stability checks (largest
 contact overlap / R, fluid volume from density against the start, fluid
-mass); snapshots; ``mixing.gif``.
+mass); for the impeller, the fluid's swirl inside the blades' circle and
+its torque on three stretches of the blades at each output, and the disk
+nearest the shaft (:func:`sph_dem.analysis.impeller_flow`); snapshots;
+``mixing.gif``.
 
 The tank is open at the top unless ``--lid`` closes it there: at 5 m/s
 the flip-through jets on the end walls reach 13-16 m/s and overtop walls
@@ -57,7 +60,7 @@ Measured cases, cost and the fixes that made them run: docs/stirred_tank.md.
 
 import numpy as np
 
-from sph_dem.analysis import BodyHistory
+from sph_dem.analysis import BodyHistory, impeller_flow
 from sph_dem.app import StirredTankApplication, draw_disks
 from sph_dem.geometry import (add_surface_layer, ball, box_union,
                               lattice_box, particle_array, round_bodies,
@@ -85,6 +88,12 @@ BLADE = (0.9, D)
 # disk resting on another (2 D + 3 dx = 0.286 m) is still within their
 # reach; there only the overlap check guards the contact.
 SHAFT_HEIGHT = 6 * D
+# Radii [m] between which the impeller's torque is summed: inside 0.3 m,
+# the outer fifth of the blades short of their ends, and the ends (blade
+# corners at 0.453 m). A disk caught between the blades at 0.37 m took half
+# the torque of its stretch (docs/stirred_tank.md, "The 1 m/s impeller's
+# power and a disk caught between its blades").
+IMPELLER_BANDS = (0.0, 0.3, 0.4, 0.5)
 # Lacey cells: 10 across the tank and 8 up to twice the height of the
 # interface between the two populations at the start, so that the start reads
 # as segregated (M = 0): 0.33 m x 0.53 m, about 3 x 5 disk diameters. With 54
@@ -306,8 +315,11 @@ class StirredTankMixing(StirredTankApplication):
             (WIDTH, 2 * self.interface_height()), LACEY, DEPTH,
             clearance=0.1 + self.dx / radius.min(),
             velocities=h['v'][:, :, :2], rest_speed=REST_SPEED)
+        impeller = {} if self.options.stirrer == 'paddle' else {
+            'impeller': impeller_flow(self.output_dir, self.fname,
+                                      0.5 * BLADE[0], IMPELLER_BANDS)}
         errors = self.save_stirred_tank_results(
-            h['t'], metrics, self.stirrer_shape()[0], 2)
+            h['t'], metrics, self.stirrer_shape()[0], 2, curves=impeller)
         colours = np.array(['tab:blue', 'tab:red'])[pop]
 
         def draw(axes, arrays):

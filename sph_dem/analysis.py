@@ -255,3 +255,40 @@ def count_inside_body(fluid, bodies, body, inside, centre):
                 fluid.z[real] - bodies.z[body]] @ R
     x = rel + np.asarray(centre, float)
     return int(np.count_nonzero(inside(*x.T)))
+
+
+def impeller_flow(output_dir, fname, blade_radius, bands, fluid='fluid',
+                  members='stirrer', body='stirrer_body',
+                  disks='disk_bodies'):
+    """Series over the output files of a 2D impeller run, turning about z:
+    the impeller's rate ``omega``; the fluid's rotation rate inside the
+    blades' circle (r < ``blade_radius``), ``fluid_rate_inside``, and its
+    angular momentum ``fluid_L`` about the shaft
+    (:func:`sph_dem.stirrers.swirl`); the fluid's torque on the blades
+    within each band of radius between the edges ``bands`` [m], ``T_fluid_
+    <a>-<b>m``, from the forces on the dummy particles
+    (:func:`sph_dem.stirrers.torque_by_radius`); and ``nearest_disk_r``,
+    the distance of the disk centre nearest the shaft. Ghost copies (``tag``
+    not 0) are left out."""
+    from .stirrers import swirl, torque_by_radius
+    names = ['T_fluid_%g-%gm' % ab for ab in zip(bands[:-1], bands[1:])]
+    out = {k: [] for k in ['t', 'omega', 'fluid_rate_inside', 'fluid_L',
+                           'nearest_disk_r'] + names}
+    for path in output_files(output_dir, fname):
+        arrays, solver_data = load_output(path)
+        f, s, b, d = (arrays[k] for k in (fluid, members, body, disks))
+        f = {k: getattr(f, k)[f.tag == 0] for k in ('m', 'x', 'y', 'u', 'v')}
+        s = {k: getattr(s, k)[s.tag == 0] for k in ('x', 'y', 'fx', 'fy')}
+        centre = (b.x[0], b.y[0])
+        args = [f[k] for k in ('m', 'x', 'y', 'u', 'v')] + [centre]
+        out['t'].append(float(solver_data['t']))
+        out['omega'].append(float(b.wz[0]))
+        out['fluid_rate_inside'].append(swirl(*args,
+                                              r_max=blade_radius)[1])
+        out['fluid_L'].append(swirl(*args)[0])
+        out['nearest_disk_r'].append(float(np.min(np.hypot(
+            d.x[d.tag == 0] - centre[0], d.y[d.tag == 0] - centre[1]))))
+        for name, T in zip(names, torque_by_radius(
+                s['x'], s['y'], s['fx'], s['fy'], centre, bands)):
+            out[name].append(float(T))
+    return out

@@ -611,11 +611,13 @@ class StirredTankApplication(SPHDEMApplication):
                 bodies=str(st['name'])),
         }
 
-    def save_stirred_tank_results(self, t, metrics, inside, dim, **extra):
+    def save_stirred_tank_results(self, t, metrics, inside, dim,
+                                  curves=None, **extra):
         """``results.json`` of a stirred-tank case: the metric time series
         (:func:`sph_dem.mixing.mixing_series`), the stirrer's records and
-        power, the final mixing state and :meth:`stability` as named
-        numbers; and the figure ``mixing.png``. Returns the errors."""
+        power, any further ``curves`` ({name: {series: values}}), the final
+        mixing state and :meth:`stability` as named numbers; and the figure
+        ``mixing.png``. Returns the errors."""
         st = self.stirrer_series()
         last = np.asarray(t) >= 0.75 * t[-1]
         errors = {'final_lacey_index': float(metrics['lacey'][-1]),
@@ -630,7 +632,7 @@ class StirredTankApplication(SPHDEMApplication):
         if 'lacey_relabelled_sd' in metrics:
             errors['mean_lacey_relabelled_sd_last_quarter'] = float(np.mean(
                 np.asarray(metrics['lacey_relabelled_sd'])[last]))
-        curves = {'mixing': {'t': t, **metrics},
+        curves = {**(curves or {}), 'mixing': {'t': t, **metrics},
                   'stirrer': {'t': st['t'], 'x': st['x'], 'v': st['v'],
                               'omega': st['omega'], 'power': st['power'],
                               'F_fluid': st['F_fluid'],

@@ -9,7 +9,9 @@ the same signature works too.
 
 The power a stirrer puts into the fluid is :math:`P = \mathbf{F}\cdot
 \mathbf{v} + \mathbf{T}\cdot\boldsymbol{\omega}` with the fluid's force and
-torque on it (``F_members``, ``T_members``, negated).
+torque on it (``F_members``, ``T_members``, negated). How far the fluid
+turns with an impeller is :func:`swirl`; where along the blades the fluid
+takes its torque, :func:`torque_by_radius`.
 """
 
 import numpy as np
@@ -89,3 +91,40 @@ def stirrer_power(F_fluid_on_stirrer, T_fluid_on_stirrer, velocity, omega):
     minus the rate of work of the fluid's force and torque on it."""
     return -(np.sum(np.asarray(F_fluid_on_stirrer) * velocity, axis=-1) +
              np.sum(np.asarray(T_fluid_on_stirrer) * omega, axis=-1))
+
+
+def swirl(m, x, y, u, v, centre, r_min=0.0, r_max=np.inf):
+    r"""Angular momentum and rotation rate about the axis along z through
+    ``centre`` of the masses ``m`` at (x, y) moving at (u, v) whose distance
+    r from the axis lies in ``r_min <= r < r_max``:
+
+    .. math::
+        L = \sum_a m_a (x'_a v_a - y'_a u_a), \qquad
+        \Omega = L / \sum_a m_a r_a^2,
+
+    with x' = x - x_c, y' = y - y_c: L in kg m^2/s (per unit depth in 2D),
+    and Omega the rate of the rigid rotation that has the same angular
+    momentum [rad/s]. Against an impeller's rate, Omega of the fluid inside
+    its blades' circle says how far the fluid turns with it."""
+    m, x, y, u, v = (np.asarray(a, float) for a in (m, x, y, u, v))
+    dx, dy = x - centre[0], y - centre[1]
+    r2 = dx * dx + dy * dy
+    inside = (r2 >= r_min * r_min) & (r2 < r_max * r_max)
+    L = float(np.sum((m * (dx * v - dy * u))[inside]))
+    inertia = float(np.sum((m * r2)[inside]))
+    return L, (L / inertia if inertia > 0.0 else 0.0)
+
+
+def torque_by_radius(x, y, fx, fy, centre, edges):
+    r"""Torque about the axis along z through ``centre`` of the forces
+    (fx, fy) at (x, y), :math:`T = \sum (x' f_y - y' f_x)`, summed over the
+    points whose distance from the axis lies in each band ``edges[i] <= r <
+    edges[i + 1]`` [N m; per unit depth in 2D]. With the fluid's forces on
+    an impeller's dummy particles, it says how much of the torque each
+    stretch of its blades takes."""
+    x, y, fx, fy = (np.asarray(a, float) for a in (x, y, fx, fy))
+    dx, dy = x - centre[0], y - centre[1]
+    band = np.searchsorted(edges, np.hypot(dx, dy), side='right') - 1
+    inside = (band >= 0) & (band < len(edges) - 1)
+    return np.bincount(band[inside], weights=(dx * fy - dy * fx)[inside],
+                       minlength=len(edges) - 1)

@@ -849,23 +849,29 @@ def test_study_resolution_sets_other_resolutions_beside_the_study(
 
 
 def synthetic_impeller_run(path, d_dx, alpha_delta, fluid_power,
-                           speed=3):
-    """A made-up completed impeller run of density 1050 to 11 s, sampled
-    every 0.05 s (every tenth, a record's, every 0.5 s), with scheme
+                           speed=3, t_final=11.0, caught=None):
+    """A made-up completed impeller run of density 1050 to ``t_final``,
+    sampled every 0.05 s (every tenth, a record's, every 0.5 s), with scheme
     alpha = delta = ``alpha_delta``: the fluid's torque on the impeller
     takes ``fluid_power`` W/m before t = 2 s and twice it from then, the
-    disks' 10 W/m throughout."""
+    disks' 10 W/m throughout. With ``caught`` (a, b), it has the impeller
+    series, output every 0.5 s: the fluid turning at 0.9 of the impeller's
+    rate inside the blades' circle and a disk 0.37 m from the shaft for a
+    <= t < b (0.6 m otherwise), when the blades' stretch 0.3-0.4 m takes
+    +2 N m/m instead of -10."""
     import subprocess
     head = subprocess.run(['git', 'rev-parse', 'HEAD'], cwd=ROOT,
                           capture_output=True, text=True).stdout.strip()
-    t = [0.05 * k for k in range(221)]
+    n = int(round(t_final / 0.05)) + 1
+    t = [0.05 * k for k in range(n)]
     rate = 2.0 * speed
-    fluid = [fluid_power * (1 if k < 40 else 2) for k in range(221)]
+    fluid = [fluid_power * (1 if k < 40 else 2) for k in range(n)]
     res = {'status': 'completed', 'code_version': head, 'run_time_s': 7000,
-           't_final': 11.0, 'n_particles': 20567, 'n_steps': 91440,
+           't_final': t_final, 'n_particles': 20567, 'n_steps': 91440,
            'parameters': dict(stirrer='impeller', speed=float(speed),
                               density=1050.0, body_guard='surface',
-                              d_dx=float(d_dx), alpha=None, delta=None),
+                              d_dx=float(d_dx), alpha=None, delta=None,
+                              final_time=t_final),
            'scheme': {'body_guard': 'surface', 'alpha': alpha_delta,
                       'delta': alpha_delta},
            'errors': {'mean_lacey_last_quarter': 0.9,
@@ -874,15 +880,26 @@ def synthetic_impeller_run(path, d_dx, alpha_delta, fluid_power,
                       'final_suspended_fraction': 0.9,
                       'mean_power_W': 170.0, 'largest_overlap_over_R': 0.0,
                       'fluid_volume_change_rel': 0.001},
-           'curves': {'mixing': {'t': t, **{k: [0.5] * 221 for k in (
+           'curves': {'mixing': {'t': t, **{k: [0.5] * n for k in (
                'lacey', 'layering', 'mean_up', 'suspended', 'resting')}},
-               'stirrer': {'t': t, 'v': [[0.0, 0.0, 0.0]] * 221,
-                           'omega': [[0.0, 0.0, rate]] * 221,
-                           'F_fluid': [[0.0, 0.0, 0.0]] * 221,
-                           'F_particles': [[0.0, 0.0, 0.0]] * 221,
+               'stirrer': {'t': t, 'v': [[0.0, 0.0, 0.0]] * n,
+                           'omega': [[0.0, 0.0, rate]] * n,
+                           'F_fluid': [[0.0, 0.0, 0.0]] * n,
+                           'F_particles': [[0.0, 0.0, 0.0]] * n,
                            'T_fluid': [[0.0, 0.0, -p / rate]
                                        for p in fluid],
-                           'T_particles': [[0.0, 0.0, -10.0 / rate]] * 221}}}
+                           'T_particles': [[0.0, 0.0, -10.0 / rate]] * n}}}
+    if caught is not None:
+        out = [0.5 * k for k in range(int(round(t_final / 0.5)) + 1)]
+        inside = [caught[0] <= s < caught[1] for s in out]
+        res['curves']['impeller'] = {
+            't': out, 'omega': [rate] * len(out),
+            'fluid_rate_inside': [0.9 * rate] * len(out),
+            'fluid_L': [200.0] * len(out),
+            'nearest_disk_r': [0.37 if i else 0.6 for i in inside],
+            'T_fluid_0-0.3m': [-1.0] * len(out),
+            'T_fluid_0.3-0.4m': [2.0 if i else -10.0 for i in inside],
+            'T_fluid_0.4-0.5m': [-20.0] * len(out)}
     os.makedirs(path, exist_ok=True)
     with open(os.path.join(path, 'results.json'), 'w') as f:
         json.dump(res, f)
@@ -933,3 +950,46 @@ def test_impeller_dissipation_runs_d_dx_6_with_the_study_s_terms(
         ['6', '0.12', '0.12', '170', '108', '180', '164']]
     assert (tmp_path / 'figures' / 'impeller_dissipation' /
             'power_vs_time.png').exists()
+
+
+def test_impeller_caught_disk_tables_the_flow_at_the_blades_by_window(
+        tmp_path, monkeypatch, automate):
+    """``ImpellerCaughtDisk``: the study's 1 m/s impeller again to 7 s, and
+    at D/dx = 7 with alpha = delta = 0.14 to 6 s, beside ImpellerDissipation's
+    D/dx = 6 run; its table gives each run's window means of the power into
+    the fluid and of the impeller series."""
+    monkeypatch.setattr(automate, 'RECORD_DIR', str(tmp_path / 'records'))
+    problem = automate.ImpellerCaughtDisk(str(tmp_path / 'outputs'),
+                                          str(tmp_path / 'figures'))
+    problem.setup()
+    assert variant_changes(problem) == [
+        ('impeller_rho_1050_v1_tf_7', dict(tf=7)),
+        ('impeller_rho_1050_v1_d_dx_7_alpha_delta_0.14_tf_6',
+         dict(d_dx=7, alpha=0.14, delta=0.14, tf=6))]
+    assert all(c.job_info == automate.JOB for c in problem.cases)
+    at_6 = problem.compared_runs()[1][3].input_path()
+    synthetic_impeller_run(problem.cases[0].input_path(), 5, 0.1, 100.0,
+                           speed=1, t_final=7.0, caught=(9, 9))
+    synthetic_impeller_run(at_6, 6, 0.12, 50.0, speed=1, caught=(3, 5))
+    # Run to 11 s where the case runs to 6 s: it does not count.
+    synthetic_impeller_run(problem.cases[1].input_path(), 7, 0.14, 50.0,
+                           speed=1, caught=(3, 5))
+    problem.run()
+    rows = [r.split(' | ') for r in (
+        tmp_path / 'figures' / 'impeller_caught_disk' / 'table.md')
+        .read_text().splitlines()[2:]]
+    assert [r[0].lstrip('| ') for r in rows] == 4 * [
+        'impeller_rho_1050_v1_tf_7'] + 6 * [
+        'impeller_rho_1050_v1_d_dx_6_alpha_delta_0.12'] + [
+        'impeller_rho_1050_v1_d_dx_7_alpha_delta_0.14_tf_6']
+    assert rows[-1][1].rstrip(' |') == 'outdated run, completed'
+    assert [r[2] for r in rows[:4]] == ['1-2 s', '2-3 s', '3-5 s', '5-7 s']
+    # 3-5 s at D/dx = 6: every tenth sample, 3, 3.5, ..., 5 s, has twice
+    # 50 W/m; of the outputs at 3, 3.5, 4, 4.5 and 5 s the first four have
+    # the disk at 0.37 m and +2 N m/m on 0.3-0.4 m, the last 0.6 m and -10.
+    assert rows[6][2:] == ['3-5 s', '100', '0.900', '-1.0', '-0.4', '-20.0',
+                           '0.416', '4/5 |']
+    assert rows[2][2:] == ['3-5 s', '200', '0.900', '-1.0', '-10.0', '-20.0',
+                           '0.600', '0/5 |']
+    assert (tmp_path / 'figures' / 'impeller_caught_disk' /
+            'caught_disk.png').exists()

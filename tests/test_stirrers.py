@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from sph_dem.stirrers import (PaddleMotion, RotatingImpeller, smooth_ramp,
-                              stirrer_power)
+                              stirrer_power, swirl, torque_by_radius)
 
 
 def _integrate(motion, t_end, dt=1e-4):
@@ -58,6 +58,40 @@ def test_stirrer_power():
     # The fluid pushes back with -10 N on a paddle moving at +2 m/s: 20 W in.
     assert stirrer_power([-10.0, 0, 0], [0, 0, -1.0], [2.0, 0, 0],
                          [0, 0, 3.0]) == pytest.approx(23.0)
+
+
+def test_swirl_by_hand_and_of_a_rigid_rotation():
+    """About (1, 1): 2 kg at (2, 1) moving (0, 3) has L = 2 (1 x 3) = 6
+    and m r^2 = 2; 1 kg at (1, 3) moving (-1, 0) has L = 1 (0 - 2 x -1) =
+    2 and m r^2 = 4; 5 kg at (4, 1), r = 3, lies outside r_max = 2.5. So
+    L = 8 and Omega = 8 / 6; from r = 1.5 only the second: 2, 0.5."""
+    m, x, y = [2.0, 1.0, 5.0], [2.0, 1.0, 4.0], [1.0, 3.0, 1.0]
+    u, v = [0.0, -1.0, 0.0], [3.0, 0.0, 1.0]
+    assert swirl(m, x, y, u, v, (1.0, 1.0), r_max=2.5) == pytest.approx(
+        (8.0, 4.0 / 3.0))
+    assert swirl(m, x, y, u, v, (1.0, 1.0), 1.5, 2.5) == pytest.approx(
+        (2.0, 0.5))
+    assert swirl(m, x, y, u, v, (1.0, 1.0)) == pytest.approx((23.0, 23 / 51))
+    assert swirl(m, x, y, u, v, (1.0, 1.0), 3.5) == (0.0, 0.0)
+    # A lattice turning rigidly at 0.7 rad/s about (0.3, -0.2).
+    gx, gy = np.meshgrid(np.linspace(-1, 1, 21), np.linspace(-1, 1, 21))
+    gx, gy = gx.ravel(), gy.ravel()
+    L, rate = swirl(np.full(gx.size, 0.5), gx + 0.3, gy - 0.2, -0.7 * gy,
+                    0.7 * gx, (0.3, -0.2), r_max=0.9)
+    assert rate == pytest.approx(0.7, rel=1e-12)
+    assert L == pytest.approx(0.7 * 0.5 * np.sum((gx * gx + gy * gy)[
+        gx * gx + gy * gy < 0.81]), rel=1e-12)
+
+
+def test_torque_by_radius_by_hand():
+    """About (1, 0): 3 N up at (1.5, 0) gives 0.5 x 3 = 1.5 N m in the
+    band [0, 1); 2 N along -x at (1, 2) gives -(2 x -2) = 4 N m and 1 N
+    along +y at (-1, 0) gives -2 N m, both in [1, 3); the point at r = 3
+    lies outside the last band."""
+    T = torque_by_radius([1.5, 1.0, -1.0, 4.0], [0.0, 2.0, 0.0, 0.0],
+                         [0.0, -2.0, 0.0, 0.0], [3.0, 0.0, 1.0, 5.0],
+                         (1.0, 0.0), [0.0, 1.0, 3.0])
+    assert T == pytest.approx([1.5, 2.0])
 
 
 def test_fluid_watch_stops_on_volume_drift_and_fluid_inside_the_stirrer():
