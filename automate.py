@@ -1913,7 +1913,7 @@ class ImpellerCaughtDisk(StudyVariants):
 
     ``table.md`` gives each run's means over windows of time: the power into
     the fluid (every tenth sample, :func:`fluid_power`), the fluid's
-    rotation rate inside the blades' circle against the impeller's, its
+    rotation rate inside the blades' circle over the impeller's, its
     torque on each stretch of the blades and the distance of the disk
     nearest the shaft (over the outputs in the window);
     ``caught_disk.png`` the power in 0.5 s bins, the torque on the stretch
@@ -1924,7 +1924,11 @@ class ImpellerCaughtDisk(StudyVariants):
                   d_dx=7, alpha=0.14, delta=0.14, tf=6)}
     windows = ((1, 2), (2, 3), (3, 5), (5, 7), (7, 9), (9, 11))
     bin_s = 0.5
+    # The blades' half-length (examples/stirred_tank_mixing.py, BLADE), and
+    # the stretch of them whose torque the figure shows, where the disk of
+    # the D/dx = 6 run rode over 3-5 s.
     blade_radius = 0.45
+    plotted_band = 'T_fluid_0.3-0.4m'
 
     def get_name(self):
         return 'impeller_caught_disk'
@@ -1973,20 +1977,29 @@ class ImpellerCaughtDisk(StudyVariants):
             series = {k: np.asarray(v)
                       for k, v in res['curves']['impeller'].items()}
             bands = self.band_names(series)
+            if self.plotted_band not in bands or any(
+                    self.band_names(c[4]) != bands for c in curves):
+                raise ValueError('%s: its impeller series has the bands %s, '
+                                 'not those of the other runs with %s.' % (
+                                     name, bands, self.plotted_band))
+            s = series['t']
+            caught = series['nearest_disk_r'] < self.blade_radius
             for a, b in self.windows:
                 if a >= res['t_final']:
                     break
                 b = min(b, res['t_final'])
-                out = (series['t'] >= a) & (series['t'] <= b)
+                window = (s >= a) & (s <= b)
                 rows.append([label, source, '%g-%g s' % (a, b),
                              '%.0f' % window_mean(t, power, a, b),
-                             '%.3f' % np.mean(series['fluid_rate_inside'][out]
-                                              / series['omega'][out])] +
-                            ['%.1f' % np.mean(series[k][out]) for k in bands] +
-                            ['%.3f' % np.mean(series['nearest_disk_r'][out]),
-                             '%d/%d' % (np.count_nonzero(
-                                 series['nearest_disk_r'][out] <
-                                 self.blade_radius), np.count_nonzero(out))])
+                             '%.3f' % (window_mean(
+                                 s, series['fluid_rate_inside'], a, b) /
+                                 window_mean(s, series['omega'], a, b))] +
+                            ['%.1f' % window_mean(s, series[k], a, b)
+                             for k in bands] +
+                            ['%.3f' % window_mean(s, series['nearest_disk_r'],
+                                                  a, b),
+                             '%d/%d' % (np.count_nonzero(caught[window]),
+                                        np.count_nonzero(window))])
             curves.append((label, res['t_final'], t, power, series))
         bands = self.band_names(curves[0][4]) if curves else []
         write_table(self.output_path('table.md'), [
@@ -2006,13 +2019,14 @@ class ImpellerCaughtDisk(StudyVariants):
                                    zip(edges[:-1], edges[1:])], edges,
                                   label=label)
             colour = line.get_edgecolor()
-            axes[1].plot(series['t'], series['T_fluid_0.3-0.4m'], '.-',
+            axes[1].plot(series['t'], series[self.plotted_band], '.-',
                          color=colour, ms=3)
             axes[2].plot(series['t'], series['nearest_disk_r'], '.-',
                          color=colour, ms=3)
         axes[0].set_ylabel('power into\nthe fluid [W/m]')
         axes[0].legend(fontsize=6)
-        axes[1].set_ylabel('torque on the blades\nat r = 0.3-0.4 m [N m/m]')
+        axes[1].set_ylabel('torque on the blades\nat r = %s [N m/m]'
+                           % self.plotted_band[len('T_fluid_'):])
         axes[2].axhspan(0.0, self.blade_radius, color='0.9')
         axes[2].set_ylabel("nearest disk's\ndistance from the shaft [m]")
         axes[2].set_ylim(0.0, 1.0)

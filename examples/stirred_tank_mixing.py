@@ -88,11 +88,11 @@ BLADE = (0.9, D)
 # disk resting on another (2 D + 3 dx = 0.286 m) is still within their
 # reach; there only the overlap check guards the contact.
 SHAFT_HEIGHT = 6 * D
-# Radii [m] between which the impeller's torque is summed: inside 0.3 m,
-# the outer fifth of the blades short of their ends, and the ends (blade
-# corners at 0.453 m). A disk caught between the blades at 0.37 m took half
-# the torque of its stretch (docs/stirred_tank.md, "The 1 m/s impeller's
-# power and a disk caught between its blades").
+# Radii [m] between which the impeller's torque is summed: 0-0.3 m,
+# 0.3-0.4 m and the ends, 0.4-0.5 m (blade corners at 0.453 m). A disk
+# caught between the blades at 0.37 m turned the fluid's torque on 0.3-0.4 m
+# from holding the blades back to pushing them on (docs/stirred_tank.md,
+# "The 1 m/s impeller's power and a disk caught between its blades").
 IMPELLER_BANDS = (0.0, 0.3, 0.4, 0.5)
 # Lacey cells: 10 across the tank and 8 up to twice the height of the
 # interface between the two populations at the start, so that the start reads
@@ -315,9 +315,9 @@ class StirredTankMixing(StirredTankApplication):
             (WIDTH, 2 * self.interface_height()), LACEY, DEPTH,
             clearance=0.1 + self.dx / radius.min(),
             velocities=h['v'][:, :, :2], rest_speed=REST_SPEED)
-        impeller = {} if self.options.stirrer == 'paddle' else {
-            'impeller': impeller_flow(self.output_dir, self.fname,
-                                      0.5 * BLADE[0], IMPELLER_BANDS)}
+        impeller = {'impeller': impeller_flow(
+            self.output_dir, self.fname, 0.5 * BLADE[0], IMPELLER_BANDS)} \
+            if self.options.stirrer == 'impeller' else {}
         errors = self.save_stirred_tank_results(
             h['t'], metrics, self.stirrer_shape()[0], 2, curves=impeller)
         colours = np.array(['tab:blue', 'tab:red'])[pop]

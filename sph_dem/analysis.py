@@ -262,12 +262,13 @@ def impeller_flow(output_dir, fname, blade_radius, bands, fluid='fluid',
                   disks='disk_bodies'):
     """Series over the output files of a 2D impeller run, turning about z:
     the impeller's rate ``omega``; the fluid's rotation rate inside the
-    blades' circle (r < ``blade_radius``), ``fluid_rate_inside``, and its
-    angular momentum ``fluid_L`` about the shaft
+    blades' circle (r < ``blade_radius``), ``fluid_rate_inside``, and the
+    angular momentum of all the fluid about the shaft, ``fluid_L``
     (:func:`sph_dem.stirrers.swirl`); the fluid's torque on the blades
     within each band of radius between the edges ``bands`` [m], ``T_fluid_
     <a>-<b>m``, from the forces on the dummy particles
-    (:func:`sph_dem.stirrers.torque_by_radius`); and ``nearest_disk_r``,
+    (:func:`sph_dem.stirrers.torque_by_radius`; the bands should cover the
+    blades, so that they sum to the whole torque); and ``nearest_disk_r``,
     the distance of the disk centre nearest the shaft. Ghost copies (``tag``
     not 0) are left out."""
     from .stirrers import swirl, torque_by_radius

@@ -615,7 +615,8 @@ class StirredTankApplication(SPHDEMApplication):
                                   curves=None, **extra):
         """``results.json`` of a stirred-tank case: the metric time series
         (:func:`sph_dem.mixing.mixing_series`), the stirrer's records and
-        power, any further ``curves`` ({name: {series: values}}), the final
+        power, any further ``curves`` ({name: {series: values}}, under
+        names other than 'mixing' and 'stirrer'), the final
         mixing state and :meth:`stability` as named numbers; and the figure
         ``mixing.png``. Returns the errors."""
         st = self.stirrer_series()

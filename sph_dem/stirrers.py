@@ -119,9 +119,9 @@ def torque_by_radius(x, y, fx, fy, centre, edges):
     r"""Torque about the axis along z through ``centre`` of the forces
     (fx, fy) at (x, y), :math:`T = \sum (x' f_y - y' f_x)`, summed over the
     points whose distance from the axis lies in each band ``edges[i] <= r <
-    edges[i + 1]`` [N m; per unit depth in 2D]. With the fluid's forces on
-    an impeller's dummy particles, it says how much of the torque each
-    stretch of its blades takes."""
+    edges[i + 1]`` [N m; per unit depth in 2D]; points outside the bands
+    are left out. With the fluid's forces on an impeller's dummy particles,
+    it says how much of the torque each stretch of its blades takes."""
     x, y, fx, fy = (np.asarray(a, float) for a in (x, y, fx, fy))
     dx, dy = x - centre[0], y - centre[1]
     band = np.searchsorted(edges, np.hypot(dx, dy), side='right') - 1

@@ -83,11 +83,13 @@ def test_reference_csv_is_read_in_its_order_or_sorted_by_x(tmp_path):
 
 def test_impeller_flow_of_a_hand_built_output(tmp_path):
     """One output of an impeller turning at 2 rad/s about (1, 1): fluid
-    turning rigidly at 1.5 rad/s inside the blades' circle (r < 0.5) and at
-    rest outside it, with a ghost copy that must not count; dummy particles
-    at r = 0.2 and 0.45 pushed back by 10 N and 4 N across the blade
-    (torques x' f_y = 0.2 x -10 = -2 and 0.45 x -4 = -1.8 N m); disks whose
-    centres lie 0.7 and 1.3 m from the shaft."""
+    turning rigidly at 1.5 rad/s inside the blades' circle (r < 0.5) and a
+    particle at r = 0.6 moving at 1 m/s across its radius outside it;
+    dummy particles at r = 0.2 and 0.45 pushed back by 10 N and 4 N across
+    the blade (torques x' f_y = 0.2 x -10 = -2 and 0.45 x -4 = -1.8 N m);
+    disks whose centres lie 0.7 and 1.3 m from the shaft. A ghost copy
+    (``tag`` 1) of each kind, a fluid particle, a dummy particle and a disk
+    0.1 m from the shaft, must not count."""
     from pysph.base.utils import get_particle_array
     from pysph.solver.utils import dump
 
@@ -95,24 +97,27 @@ def test_impeller_flow_of_a_hand_built_output(tmp_path):
 
     r = np.array([0.1, 0.3, 0.4, 0.6, 0.2])
     x, y = 1.0 + r, np.ones(5)
-    v = np.where(r < 0.5, 1.5 * r, 0.0)
+    v = np.where(r < 0.5, 1.5 * r, 1.0)
     fluid = get_particle_array(name='fluid', x=x, y=y, v=v, m=np.full(5, 2.0))
     fluid.tag[4] = 1
-    stirrer = get_particle_array(name='stirrer', x=[1.2, 1.45], y=[1.0, 1.0],
-                                 fx=[0.0, 0.0], fy=[-10.0, -4.0])
+    stirrer = get_particle_array(name='stirrer', x=[1.2, 1.45, 1.35],
+                                 y=[1.0, 1.0, 1.0], fx=[0.0, 0.0, 0.0],
+                                 fy=[-10.0, -4.0, 50.0])
+    stirrer.tag[2] = 1
     body = get_particle_array(name='stirrer_body', x=[1.0], y=[1.0])
     body.add_property('wz')
     body.wz[0] = 2.0
-    disks = get_particle_array(name='disk_bodies', x=[1.7, 1.0],
-                               y=[1.0, 2.3])
+    disks = get_particle_array(name='disk_bodies', x=[1.7, 1.0, 1.1],
+                               y=[1.0, 2.3, 1.0])
+    disks.tag[2] = 1
     dump(str(tmp_path / 'tank_00000.hdf5'), [fluid, stirrer, body, disks],
          dict(t=3.0, dt=1e-4, count=0), detailed_output=True,
          only_real=False)
     out = impeller_flow(str(tmp_path), 'tank', 0.5, (0.0, 0.3, 0.5))
     assert out['t'] == [3.0] and out['omega'] == [2.0]
     assert out['fluid_rate_inside'] == pytest.approx([1.5])
-    # L = sum m r v = 2 x 1.5 (0.01 + 0.09 + 0.16) over the three inside.
-    assert out['fluid_L'] == pytest.approx([0.78])
+    # L = sum m r v = 2 x 1.5 (0.01 + 0.09 + 0.16) inside, + 2 x 0.6 x 1.
+    assert out['fluid_L'] == pytest.approx([1.98])
     assert out['nearest_disk_r'] == pytest.approx([0.7])
     assert out['T_fluid_0-0.3m'] == pytest.approx([-2.0])
     assert out['T_fluid_0.3-0.5m'] == pytest.approx([-1.8])

@@ -971,19 +971,21 @@ def test_impeller_caught_disk_tables_the_flow_at_the_blades_by_window(
     synthetic_impeller_run(problem.cases[0].input_path(), 5, 0.1, 100.0,
                            speed=1, t_final=7.0, caught=(9, 9))
     synthetic_impeller_run(at_6, 6, 0.12, 50.0, speed=1, caught=(3, 5))
-    # Run to 11 s where the case runs to 6 s: it does not count.
-    synthetic_impeller_run(problem.cases[1].input_path(), 7, 0.14, 50.0,
-                           speed=1, caught=(3, 5))
+    synthetic_impeller_run(problem.cases[1].input_path(), 7, 0.14, 60.0,
+                           speed=1, t_final=6.0, caught=(3, 5.5))
     problem.run()
     rows = [r.split(' | ') for r in (
         tmp_path / 'figures' / 'impeller_caught_disk' / 'table.md')
         .read_text().splitlines()[2:]]
     assert [r[0].lstrip('| ') for r in rows] == 4 * [
         'impeller_rho_1050_v1_tf_7'] + 6 * [
-        'impeller_rho_1050_v1_d_dx_6_alpha_delta_0.12'] + [
+        'impeller_rho_1050_v1_d_dx_6_alpha_delta_0.12'] + 4 * [
         'impeller_rho_1050_v1_d_dx_7_alpha_delta_0.14_tf_6']
-    assert rows[-1][1].rstrip(' |') == 'outdated run, completed'
     assert [r[2] for r in rows[:4]] == ['1-2 s', '2-3 s', '3-5 s', '5-7 s']
+    # The last window ends with the run, at 6 s: outputs at 5, 5.5 and 6 s,
+    # the disk caught at 5 s only.
+    assert rows[-1][2:] == ['5-6 s', '120', '0.900', '-1.0', '-6.0',
+                            '-20.0', '0.523', '1/3 |']
     # 3-5 s at D/dx = 6: every tenth sample, 3, 3.5, ..., 5 s, has twice
     # 50 W/m; of the outputs at 3, 3.5, 4, 4.5 and 5 s the first four have
     # the disk at 0.37 m and +2 N m/m on 0.3-0.4 m, the last 0.6 m and -10.

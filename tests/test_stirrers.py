@@ -73,25 +73,31 @@ def test_swirl_by_hand_and_of_a_rigid_rotation():
         (2.0, 0.5))
     assert swirl(m, x, y, u, v, (1.0, 1.0)) == pytest.approx((23.0, 23 / 51))
     assert swirl(m, x, y, u, v, (1.0, 1.0), 3.5) == (0.0, 0.0)
-    # A lattice turning rigidly at 0.7 rad/s about (0.3, -0.2).
+    # A lattice turning rigidly at 0.7 rad/s about (0.3, -0.2): 0.5 kg on
+    # each node of a 0.1 m square lattice; within r < 0.25 lie the centre,
+    # four nodes at r = 0.1, four at 0.141, four at 0.2 and eight at 0.224
+    # (sum of r^2 = 0.04 + 0.08 + 0.16 + 0.4 = 0.68 m^2), so L = 0.7 x 0.5
+    # x 0.68 = 0.238.
     gx, gy = np.meshgrid(np.linspace(-1, 1, 21), np.linspace(-1, 1, 21))
     gx, gy = gx.ravel(), gy.ravel()
     L, rate = swirl(np.full(gx.size, 0.5), gx + 0.3, gy - 0.2, -0.7 * gy,
-                    0.7 * gx, (0.3, -0.2), r_max=0.9)
+                    0.7 * gx, (0.3, -0.2), r_max=0.25)
     assert rate == pytest.approx(0.7, rel=1e-12)
-    assert L == pytest.approx(0.7 * 0.5 * np.sum((gx * gx + gy * gy)[
-        gx * gx + gy * gy < 0.81]), rel=1e-12)
+    assert L == pytest.approx(0.238, rel=1e-12)
 
 
 def test_torque_by_radius_by_hand():
     """About (1, 0): 3 N up at (1.5, 0) gives 0.5 x 3 = 1.5 N m in the
     band [0, 1); 2 N along -x at (1, 2) gives -(2 x -2) = 4 N m and 1 N
-    along +y at (-1, 0) gives -2 N m, both in [1, 3); the point at r = 3
-    lies outside the last band."""
-    T = torque_by_radius([1.5, 1.0, -1.0, 4.0], [0.0, 2.0, 0.0, 0.0],
-                         [0.0, -2.0, 0.0, 0.0], [3.0, 0.0, 1.0, 5.0],
+    along +y at (-1, 0) gives -2 N m, both in [1, 3), and so does 7 N up
+    at (2, 0), on the edge r = 1: 7 N m; the point at r = 3 lies outside
+    the last band."""
+    T = torque_by_radius([1.5, 1.0, -1.0, 4.0, 2.0],
+                         [0.0, 2.0, 0.0, 0.0, 0.0],
+                         [0.0, -2.0, 0.0, 0.0, 0.0],
+                         [3.0, 0.0, 1.0, 5.0, 7.0],
                          (1.0, 0.0), [0.0, 1.0, 3.0])
-    assert T == pytest.approx([1.5, 2.0])
+    assert T == pytest.approx([1.5, 9.0])
 
 
 def test_fluid_watch_stops_on_volume_drift_and_fluid_inside_the_stirrer():
