@@ -1909,7 +1909,9 @@ class ImpellerCaughtDisk(StudyVariants):
     every output): the study's case again to 7 s (D/dx = 5), and the case
     at D/dx = 7 with alpha = delta = 0.14 (alpha h c0 / 8 and delta h c0 at
     the study's) to 6 s. The D/dx = 6 run comes from ImpellerDissipation
-    (its outputs post-processed again for the series).
+    (its outputs post-processed again for the series); StudyResolution's
+    D/dx = 6 run, with alpha = delta = 0.1, whose outputs are gone, is run
+    again to 4 s.
 
     ``table.md`` gives each run's means over windows of time: the power into
     the fluid (every tenth sample, :func:`fluid_power`), the fluid's
@@ -1920,6 +1922,7 @@ class ImpellerCaughtDisk(StudyVariants):
     0.3-0.4 m and that distance against time. Each run is kept as a record
     (``docs/records/impeller_caught_disk/``)."""
     trials = {'impeller_rho_1050_v1_tf_7': dict(tf=7),
+              'impeller_rho_1050_v1_d_dx_6_tf_4': dict(d_dx=6, tf=4),
               'impeller_rho_1050_v1_d_dx_7_alpha_delta_0.14_tf_6': dict(
                   d_dx=7, alpha=0.14, delta=0.14, tf=6)}
     windows = ((1, 2), (2, 3), (3, 5), (5, 7), (7, 9), (9, 11))
@@ -1944,15 +1947,15 @@ class ImpellerCaughtDisk(StudyVariants):
         self.dissipation.setup()
 
     def compared_runs(self):
-        """(label, problem, name, case, options) of each run: these two and
-        ImpellerDissipation's at 1 m/s."""
+        """(label, problem, name, case, options) of each run: these three
+        and ImpellerDissipation's at 1 m/s, in the order of D/dx."""
         d = self.dissipation
         (name, opts, _), case = next(
             (run, case) for run, case in zip(d.runs, d.cases)
             if run[2] == 'impeller_rho_1050_v1')
         runs = [(n, self.get_name(), n, c, o)
                 for (n, o, _), c in zip(self.runs, self.cases)]
-        return runs[:1] + [(name, d.get_name(), name, case, opts)] + runs[1:]
+        return runs[:2] + [(name, d.get_name(), name, case, opts)] + runs[2:]
 
     @staticmethod
     def band_names(series):

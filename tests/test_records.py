@@ -954,33 +954,37 @@ def test_impeller_dissipation_runs_d_dx_6_with_the_study_s_terms(
 
 def test_impeller_caught_disk_tables_the_flow_at_the_blades_by_window(
         tmp_path, monkeypatch, automate):
-    """``ImpellerCaughtDisk``: the study's 1 m/s impeller again to 7 s, and
-    at D/dx = 7 with alpha = delta = 0.14 to 6 s, beside ImpellerDissipation's
-    D/dx = 6 run; its table gives each run's window means of the power into
-    the fluid and of the impeller series."""
+    """``ImpellerCaughtDisk``: the study's 1 m/s impeller again to 7 s, at
+    D/dx = 6 with alpha = delta = 0.1 to 4 s, and at D/dx = 7 with alpha =
+    delta = 0.14 to 6 s, beside ImpellerDissipation's D/dx = 6 run; its table
+    gives each run's window means of the power into the fluid and of the
+    impeller series."""
     monkeypatch.setattr(automate, 'RECORD_DIR', str(tmp_path / 'records'))
     problem = automate.ImpellerCaughtDisk(str(tmp_path / 'outputs'),
                                           str(tmp_path / 'figures'))
     problem.setup()
     assert variant_changes(problem) == [
         ('impeller_rho_1050_v1_tf_7', dict(tf=7)),
+        ('impeller_rho_1050_v1_d_dx_6_tf_4', dict(d_dx=6, tf=4)),
         ('impeller_rho_1050_v1_d_dx_7_alpha_delta_0.14_tf_6',
          dict(d_dx=7, alpha=0.14, delta=0.14, tf=6))]
     assert all(c.job_info == automate.JOB for c in problem.cases)
-    at_6 = problem.compared_runs()[1][3].input_path()
+    at_6 = problem.compared_runs()[2][3].input_path()
     synthetic_impeller_run(problem.cases[0].input_path(), 5, 0.1, 100.0,
                            speed=1, t_final=7.0, caught=(9, 9))
     synthetic_impeller_run(at_6, 6, 0.12, 50.0, speed=1, caught=(3, 5))
-    synthetic_impeller_run(problem.cases[1].input_path(), 7, 0.14, 60.0,
+    synthetic_impeller_run(problem.cases[2].input_path(), 7, 0.14, 60.0,
                            speed=1, t_final=6.0, caught=(3, 5.5))
     problem.run()
     rows = [r.split(' | ') for r in (
         tmp_path / 'figures' / 'impeller_caught_disk' / 'table.md')
         .read_text().splitlines()[2:]]
     assert [r[0].lstrip('| ') for r in rows] == 4 * [
-        'impeller_rho_1050_v1_tf_7'] + 6 * [
+        'impeller_rho_1050_v1_tf_7'] + [
+        'impeller_rho_1050_v1_d_dx_6_tf_4'] + 6 * [
         'impeller_rho_1050_v1_d_dx_6_alpha_delta_0.12'] + 4 * [
         'impeller_rho_1050_v1_d_dx_7_alpha_delta_0.14_tf_6']
+    assert rows[4][1].rstrip(' |') == 'not run'
     assert [r[2] for r in rows[:4]] == ['1-2 s', '2-3 s', '3-5 s', '5-7 s']
     # The last window ends with the run, at 6 s: outputs at 5, 5.5 and 6 s,
     # the disk caught at 5 s only.
@@ -989,7 +993,7 @@ def test_impeller_caught_disk_tables_the_flow_at_the_blades_by_window(
     # 3-5 s at D/dx = 6: every tenth sample, 3, 3.5, ..., 5 s, has twice
     # 50 W/m; of the outputs at 3, 3.5, 4, 4.5 and 5 s the first four have
     # the disk at 0.37 m and +2 N m/m on 0.3-0.4 m, the last 0.6 m and -10.
-    assert rows[6][2:] == ['3-5 s', '100', '0.900', '-1.0', '-0.4', '-20.0',
+    assert rows[7][2:] == ['3-5 s', '100', '0.900', '-1.0', '-0.4', '-20.0',
                            '0.416', '4/5 |']
     assert rows[2][2:] == ['3-5 s', '200', '0.900', '-1.0', '-10.0', '-20.0',
                            '0.600', '0/5 |']
