@@ -1157,9 +1157,12 @@ class StirredTankStudy(ResumableProblem):
         the 2D step 1.57 times faster than one (``benchmarks/
         openmp_threads.py``, docs/stirred_tank.md), which shortens such a
         case towards the length of a session here; two cases on one thread
-        each get more done in all, and suit the slower speeds. The threads
-        change neither the physics nor the outputs, so they are not among
-        the options a record must match."""
+        each get more done in all, and suit the slower speeds. PySPH's
+        OpenMP loops change the rounding, not the model: the 1 m/s impeller
+        run with them parts from the same run without them within 0.2 s
+        (docs/stirred_tank.md, "The 1 m/s impeller's power and a disk caught
+        between its blades"). So the threads are not among the options a
+        record must match."""
         if opts.get('c0', 0) >= 100:
             return dict(job_info=dict(n_core=2, n_thread=2), openmp=None)
         return dict(job_info=JOB)
