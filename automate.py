@@ -187,6 +187,19 @@ def not_run(path):
     return '%s at t = %.4g s' % ('running' if running else 'stopped', t)
 
 
+def not_completed(res, source, path):
+    """What a table says of a run in ``path`` that it cannot use, with its
+    results ``res`` from ``source`` (:func:`record_or_results`): 'not run',
+    'running' or 'stopped' (:func:`not_run`) where it has none, or its
+    source and status where they are outdated or did not complete; None for
+    a completed run."""
+    if res is None:
+        return not_run(path)
+    if res['status'] != 'completed' or source.startswith('outdated'):
+        return '%s, %s' % (source, res['status'])
+    return None
+
+
 class CaseTask(PySPHTask):
     """automan's task of one long case, which also counts as done:
 
@@ -1399,10 +1412,9 @@ class StirredTankResolution(ResumableProblem):
                                         opts=dict(opts,
                                                   final_time=self.final_time),
                                         since=StirredTankStudy.since)
-        if res is None or res['status'] != 'completed' or \
-                source.startswith('outdated'):
-            return None, ('%s, %s' % (source, res['status']) if res
-                          else not_run(case.input_path()))
+        note = not_completed(res, source, case.input_path())
+        if note:
+            return None, note
         return res, '%s (%s)' % (source, short_version(res['code_version']))
 
     def measure(self, res):
@@ -1621,11 +1633,9 @@ class StirredTankSafeguard(StirredTankResolution):
                 res, source = record_or_results(
                     problem, run_name, case, opts=case_opts,
                     since=self.study.since_for(opts))
-                if res is None or res['status'] != 'completed' or \
-                        source.startswith('outdated'):
-                    rows.append([label, '%s, %s' % (source, res['status'])
-                                 if res else not_run(case.input_path())] +
-                                [''] * 10)
+                note = not_completed(res, source, case.input_path())
+                if note:
+                    rows.append([label, note] + [''] * 10)
                     continue
                 m, quarter = last_quarter(res, source)
                 means.append((label, m, quarter, res))
@@ -1740,11 +1750,9 @@ class StudyResolution(StudyVariants):
         for problem, run_name, case, opts, d_dx, label in runs:
             res, source = record_or_results(problem, run_name, case,
                                             opts=opts, since=self.since)
-            if res is None or res['status'] != 'completed' or \
-                    source.startswith('outdated'):
-                rows.append([label, '%s, %s' % (source, res['status'])
-                             if res else not_run(case.input_path()),
-                             d_dx or ''] + [''] * 12)
+            note = not_completed(res, source, case.input_path())
+            if note:
+                rows.append([label, note, d_dx or ''] + [''] * 12)
                 continue
             m, quarter = last_quarter(res, source)
             d_dx = res['parameters']['d_dx']
@@ -1792,6 +1800,15 @@ def fluid_power(res, source):
 def window_mean(t, values, start, end):
     """Mean of ``values`` sampled at ``t`` over ``start`` <= t <= ``end``."""
     return float(np.mean(values[(t >= start) & (t <= end)]))
+
+
+def power_stairs(ax, t, power, t_final, bin_s, label):
+    """Draws on ``ax`` the power sampled at ``t`` as its means over bins of
+    ``bin_s`` from 0 to ``t_final`` (:func:`window_mean`); returns the
+    stairs."""
+    edges = np.arange(0.0, t_final + 1e-9, bin_s)
+    return ax.stairs([window_mean(t, power, a, b) for a, b in
+                      zip(edges[:-1], edges[1:])], edges, label=label)
 
 
 class ImpellerDissipation(StudyVariants):
@@ -1856,11 +1873,9 @@ class ImpellerDissipation(StudyVariants):
                 res, source = record_or_results(problem, run_name, run_case,
                                                 opts=run_opts,
                                                 since=self.since)
-                if res is None or res['status'] != 'completed' or \
-                        source.startswith('outdated'):
-                    rows.append([label, '%s, %s' % (source, res['status'])
-                                 if res else not_run(run_case.input_path())]
-                                + [''] * 16)
+                note = not_completed(res, source, run_case.input_path())
+                if note:
+                    rows.append([label, note] + [''] * 16)
                     continue
                 _, quarter = last_quarter(res, source)
                 row = whole_run_row(label, source, res, quarter)
@@ -1891,9 +1906,7 @@ class ImpellerDissipation(StudyVariants):
             for label, speed, t_final, t, power in curves:
                 if speed != v:
                     continue
-                edges = np.arange(0.0, t_final + 1e-9, self.bin_s)
-                ax.stairs([window_mean(t, power, a, b) for a, b in
-                           zip(edges[:-1], edges[1:])], edges, label=label)
+                power_stairs(ax, t, power, t_final, self.bin_s, label)
             ax.set_ylabel('power into the fluid [W/m]\n%g m/s' % v)
             if ax.get_legend_handles_labels()[0]:
                 ax.legend(fontsize=6)
@@ -1970,10 +1983,9 @@ class ImpellerCaughtDisk(StudyVariants):
         for label, problem, name, case, opts in self.compared_runs():
             res, source = record_or_results(problem, name, case, opts=opts,
                                             since=self.since)
-            if res is None or res['status'] != 'completed' or \
-                    source.startswith('outdated'):
-                rows.append([label, '%s, %s' % (source, res['status'])
-                             if res else not_run(case.input_path())])
+            note = not_completed(res, source, case.input_path())
+            if note:
+                rows.append([label, note])
                 continue
             if 'impeller' not in res['curves']:
                 rows.append([label, '%s without the impeller series (run '
@@ -2020,10 +2032,8 @@ class ImpellerCaughtDisk(StudyVariants):
     def plot(self, curves):
         fig, axes = plt.subplots(3, 1, figsize=(6, 7), sharex=True)
         for label, t_final, t, power, series in curves:
-            edges = np.arange(0.0, t_final + 1e-9, self.bin_s)
-            line = axes[0].stairs([window_mean(t, power, a, b) for a, b in
-                                   zip(edges[:-1], edges[1:])], edges,
-                                  label=label)
+            line = power_stairs(axes[0], t, power, t_final, self.bin_s,
+                                label)
             colour = line.get_edgecolor()
             axes[1].plot(series['t'], series[self.plotted_band], '.-',
                          color=colour, ms=3)
