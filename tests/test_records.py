@@ -270,10 +270,8 @@ def test_resolution_study_finds_the_order_of_synthetic_runs(tmp_path,
     """``StirredTankResolution`` from made-up runs (synthetic_paddle_run):
     order 2 and limit 1 m for the heights, order 1 and limit 1000 W/m for
     the power."""
-    monkeypatch.setattr(automate, 'RECORD_DIR', str(tmp_path / 'records'))
-    problem = automate.StirredTankResolution(str(tmp_path / 'outputs'),
-                                             str(tmp_path / 'figures'))
-    problem.setup()
+    problem = set_up(automate, automate.StirredTankResolution, tmp_path,
+                     monkeypatch)
     for n, case in zip(problem.resolutions, problem.cases):
         synthetic_paddle_run(case.input_path(), n)
     problem.run()
@@ -296,10 +294,8 @@ def test_safeguard_comparison_reads_the_study_run_and_its_own(tmp_path,
     (proximity) beside its own surface run, and leaves out a surface run
     made without ``--body-guard surface`` or at another resolution."""
     import os
-    monkeypatch.setattr(automate, 'RECORD_DIR', str(tmp_path / 'records'))
-    problem = automate.StirredTankSafeguard(str(tmp_path / 'outputs'),
-                                            str(tmp_path / 'figures'))
-    problem.setup()
+    problem = set_up(automate, automate.StirredTankSafeguard, tmp_path,
+                     monkeypatch)
     assert problem.resolutions[0] == 5
     synthetic_paddle_run(str(tmp_path / 'outputs' / 'stirred_tank_resolution'
                              / 'd_dx_5'), 5)
@@ -395,10 +391,8 @@ def test_safeguard_whole_run_sets_study_cases_beside_the_proximity_form(
     problem's runs), beside the study's run (the surface form), each with
     its last-quarter Lacey index, spread and standard error, and the pair's
     difference; a run of the wrong form in either place is left out."""
-    monkeypatch.setattr(automate, 'RECORD_DIR', str(tmp_path / 'records'))
-    problem = automate.StirredTankSafeguard(str(tmp_path / 'outputs'),
-                                            str(tmp_path / 'figures'))
-    problem.setup()
+    problem = set_up(automate, automate.StirredTankSafeguard, tmp_path,
+                     monkeypatch)
     names = [w[0] for w in problem.whole if w[4] == 'proximity']
     assert len(names) == 13 and names[:2] == ['paddle_rho_1050_v1',
                                               'paddle_rho_1050_v3']
@@ -468,10 +462,8 @@ def test_safeguard_control_sets_the_study_run_beside_a_run_of_its_own_form(
     instead of 40, beside the study's run with the pair's difference; a
     run with the study's 40 outputs does not count as the control, and the
     control is not a proximity point."""
-    monkeypatch.setattr(automate, 'RECORD_DIR', str(tmp_path / 'records'))
-    problem = automate.StirredTankSafeguard(str(tmp_path / 'outputs'),
-                                            str(tmp_path / 'figures'))
-    problem.setup()
+    problem = set_up(automate, automate.StirredTankSafeguard, tmp_path,
+                     monkeypatch)
     (name, opts, own_name, own_opts, label), = [
         w for w in problem.whole if w[4] != 'proximity']
     assert (name, own_name, label) == (
@@ -507,10 +499,8 @@ def test_study_summary_reads_surface_runs_and_leaves_out_proximity_ones(
     """``StirredTankStudy``'s table and summary figure: a completed run
     with the surface form is a row with its last-quarter Lacey index; one
     made without ``--body-guard`` (the proximity form) is outdated."""
-    monkeypatch.setattr(automate, 'RECORD_DIR', str(tmp_path / 'records'))
-    study = automate.StirredTankStudy(str(tmp_path / 'outputs'),
-                                      str(tmp_path / 'figures'))
-    study.setup()
+    study = set_up(automate, automate.StirredTankStudy, tmp_path,
+                   monkeypatch)
     runs = tmp_path / 'outputs' / 'stirred_tank_study'
     synthetic_study_run(str(runs / 'paddle_rho_1050_v3'), 0.9,
                         guard='surface')
@@ -624,6 +614,16 @@ def test_safeguard_range_check_sets_each_case_beside_its_wider_range(
     assert len(rows) == 2 + 2 * len(problem.cases_run)
 
 
+def set_up(automate, problem_cls, tmp_path, monkeypatch):
+    """A problem of ``automate`` set up with its simulations, figures and
+    records under ``tmp_path`` ('outputs', 'figures', 'records')."""
+    monkeypatch.setattr(automate, 'RECORD_DIR', str(tmp_path / 'records'))
+    problem = problem_cls(str(tmp_path / 'outputs'),
+                          str(tmp_path / 'figures'))
+    problem.setup()
+    return problem
+
+
 def variant_changes(problem):
     """Each run of a set-up ``StudyVariants`` problem as (name, the options
     it changes from the study's run of its case)."""
@@ -707,10 +707,8 @@ def test_study_resolution_sets_other_resolutions_beside_the_study(
     6, the study's options otherwise; its table sets each beside the
     study's run (D/dx = 5) with their difference, and gives the density's
     effect at each speed and resolution that has both runs of a pair."""
-    monkeypatch.setattr(automate, 'RECORD_DIR', str(tmp_path / 'records'))
-    problem = automate.StudyResolution(str(tmp_path / 'outputs'),
-                                       str(tmp_path / 'figures'))
-    problem.setup()
+    problem = set_up(automate, automate.StudyResolution, tmp_path,
+                     monkeypatch)
     assert variant_changes(problem) == [
         ('paddle_rho_1050_v1_d_dx_4', dict(d_dx=4)),
         ('paddle_rho_1050_v1_d_dx_6', dict(d_dx=6)),
@@ -911,10 +909,8 @@ def test_impeller_dissipation_runs_d_dx_6_with_the_study_s_terms(
     D/dx = 6 with alpha = delta = 0.12; its table sets each beside the
     study's run and StudyResolution's at D/dx = 6 with the power into the
     fluid before and after t = 2 s, from every tenth sample."""
-    monkeypatch.setattr(automate, 'RECORD_DIR', str(tmp_path / 'records'))
-    problem = automate.ImpellerDissipation(str(tmp_path / 'outputs'),
-                                           str(tmp_path / 'figures'))
-    problem.setup()
+    problem = set_up(automate, automate.ImpellerDissipation, tmp_path,
+                     monkeypatch)
     assert variant_changes(problem) == [
         ('impeller_rho_1050_v%d_d_dx_6_alpha_delta_0.12' % v,
          dict(d_dx=6, alpha=0.12, delta=0.12)) for v in (1, 3)]
@@ -959,10 +955,8 @@ def test_impeller_caught_disk_tables_the_flow_at_the_blades_by_window(
     delta = 0.14 to 6 s, beside ImpellerDissipation's D/dx = 6 run; its table
     gives each run's window means of the power into the fluid and of the
     impeller series."""
-    monkeypatch.setattr(automate, 'RECORD_DIR', str(tmp_path / 'records'))
-    problem = automate.ImpellerCaughtDisk(str(tmp_path / 'outputs'),
-                                          str(tmp_path / 'figures'))
-    problem.setup()
+    problem = set_up(automate, automate.ImpellerCaughtDisk, tmp_path,
+                     monkeypatch)
     assert variant_changes(problem) == [
         ('impeller_rho_1050_v1_tf_7', dict(tf=7)),
         ('impeller_rho_1050_v1_d_dx_6_tf_4', dict(d_dx=6, tf=4)),
