@@ -56,13 +56,15 @@ Measured cases, cost and the fixes that made them run: docs/stirred_tank.md.
 
     python examples/stirred_tank_mixing.py --tf 2        # small case
     python examples/stirred_tank_mixing.py --speed 5 --density 2500
+    python examples/stirred_tank_mixing.py --stirrer impeller --speed 1 \
+        --disk-jitter 1e-4 --seed 1                      # a repeat
 """
 
 import numpy as np
 
 from sph_dem.analysis import BodyHistory, impeller_flow
 from sph_dem.app import StirredTankApplication, draw_disks
-from sph_dem.geometry import (add_surface_layer, ball, box_union,
+from sph_dem.geometry import (add_surface_layer, ball, box_union, jittered,
                               lattice_box, particle_array, round_bodies,
                               solid_body, still_water_tank, tank_faces,
                               union)
@@ -135,6 +137,15 @@ class StirredTankMixing(StirredTankApplication):
         group.add_argument('--lid', action='store_true', default=False,
                            help='Close the tank at the top of its walls (for '
                            'fast stirrers, whose jets overtop the walls).')
+        group.add_argument('--disk-jitter', type=float, default=0.0,
+                           dest='disk_jitter',
+                           help='Move each disk\'s start by a random '
+                           'displacement of up to this length [m] (drawn '
+                           'with --seed), for repeats of a case: the disks\' '
+                           'flow amplifies it, and each repeat is another '
+                           'sample of the case. At most 0.05 D (0.0055 m).')
+        group.add_argument('--seed', type=int, default=0,
+                           help='Seed of --disk-jitter\'s displacements.')
         self.add_stirred_tank_options(group)
 
     def consume_user_options(self):
@@ -149,6 +160,14 @@ class StirredTankMixing(StirredTankApplication):
                              'face half a D from the wall) to 6 (clear of '
                              'the disks\' left column) D, got %g.'
                              % o.paddle_turn)
+        # Neighbouring disks start 0.1 D beyond their contact gap (dx):
+        # each moved by up to half of that, they start at least the contact
+        # gap apart.
+        if not 0.0 <= o.disk_jitter <= 0.05 * D:
+            raise ValueError('--disk-jitter must be from 0 to 0.05 D = %g m '
+                             '(half the spare gap between neighbouring '
+                             'disks), got %g; repeats use about 1e-4 m.'
+                             % (0.05 * D, o.disk_jitter))
         self.consume_stirred_tank_options()
         self.dx = D / o.d_dx
         require_whole_cells('--d-dx', o.d_dx, self.dx, (WIDTH, DEPTH,
@@ -195,7 +214,9 @@ class StirredTankMixing(StirredTankApplication):
         return DEPTH + 0.5 * D + 3 * (2 * self.radii()[0] + self.gap())
 
     def disk_centres(self):
-        """Centres and population (0 lower, 1 upper) of the 54 disks."""
+        """Centres and population (0 lower, 1 upper) of the 54 disks, each
+        centre moved by ``--disk-jitter`` (:func:`sph_dem.geometry.
+        jittered`)."""
         r0, r1 = self.radii()
         centres, population = [], []
         gap = self.gap()
@@ -208,7 +229,8 @@ class StirredTankMixing(StirredTankApplication):
                         centres.append((xc + col * pitch, y + r + row * pitch))
                         population.append(pop)
                 y += 3 * pitch
-        return np.array(centres), np.array(population)
+        o = self.options
+        return jittered(centres, o.disk_jitter, o.seed), np.array(population)
 
     def stirrer_shape(self):
         """inside(x, y) of the stirrer, its centre, its motion and the

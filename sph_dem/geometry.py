@@ -191,6 +191,24 @@ def ball(centre, radius):
     return inside
 
 
+def jittered(points, amplitude, seed):
+    """``points`` (n x dim) each moved by its own displacement, drawn
+    uniformly inside a ball (2D: a disk) of radius ``amplitude``, from the
+    random generator seeded with ``seed``: the same seed gives the same
+    points. A flow that amplifies small differences, such as disks stirred
+    in a tank, gives one sample of its outcome per run; starts moved by a
+    tiny ``amplitude`` give others, and their spread is the run-to-run
+    spread of what it measures (docs/stirred_tank.md)."""
+    points = np.asarray(points, dtype=float)
+    n, dim = points.shape
+    rng = np.random.default_rng(seed)
+    direction = rng.standard_normal((n, dim))
+    direction /= np.linalg.norm(direction, axis=1)[:, None]
+    # Uniform in the ball: the radius's distribution grows as r**dim.
+    r = amplitude * rng.random(n) ** (1.0 / dim)
+    return points + r[:, None] * direction
+
+
 def union(insides):
     """``inside(x, y[, z])`` of the union of solids, given by theirs."""
     def inside(*coords):

@@ -293,6 +293,9 @@ def test_paddle_turn_squeezes_two_large_disks_beyond_the_overlap_bound():
     (['--d-dx', '5.5'], '--d-dx = 5.5 gives dx'),
     (['--paddle-turn', '0.5'], '--paddle-turn must be from 1'),
     (['--paddle-turn', '7'], '--paddle-turn must be from 1'),
+    # Neighbours 0.1 D beyond their contact gap: at most 0.05 D each.
+    (['--disk-jitter', '0.006'], '--disk-jitter must be from 0'),
+    (['--disk-jitter=-1e-4'], '--disk-jitter must be from 0'),
 ])
 def test_stirred_tank_bad_input_is_a_clear_value_error(run_example, args,
                                                         word):
@@ -351,6 +354,58 @@ def test_stirred_tank_short_run_writes_its_study_outputs(run_example):
     # Only the snapshot asked for (the default would add the start's).
     assert sorted(n for n in os.listdir(app.output_dir)
                   if n.startswith('snapshot')) == ['snapshot_0.05s.png']
+
+
+def test_jittered_moves_each_point_within_its_ball_reproducibly():
+    """Each point moves by at most the amplitude, the same seed moves them
+    alike and another seed otherwise; uniform in the disk, the mean squared
+    displacement is a^2 / 2 (2D) and 3 a^2 / 5 (3D, a sphere), a^2 / (dim
+    + 2) along each axis, and the mean displacement is zero."""
+    from sph_dem.geometry import jittered
+    n, a = 12000, 0.01
+    for dim, mean_sq in ((2, 0.5), (3, 0.6)):
+        points = np.zeros((n, dim))
+        moved = jittered(points, a, seed=7)
+        step = np.linalg.norm(moved, axis=1)
+        assert step.max() <= a and step.min() > 0
+        assert np.mean(step ** 2) / a ** 2 == pytest.approx(mean_sq,
+                                                            rel=0.03)
+        np.testing.assert_allclose(np.mean(moved ** 2, axis=0) / a ** 2,
+                                   1.0 / (dim + 2), rtol=0.04)
+        np.testing.assert_allclose(moved.mean(axis=0), 0.0,
+                                   atol=4 * a / np.sqrt(n))
+        points = np.arange(dim * 100.0).reshape(-1, dim)
+        moved = jittered(points, a, seed=7)
+        np.testing.assert_array_equal(jittered(points, a, seed=7), moved)
+        assert np.all(jittered(points, a, seed=8) != moved)
+        np.testing.assert_array_equal(jittered(points, 0.0, seed=7), points)
+
+
+@pytest.mark.slow
+def test_stirred_tank_disk_jitter_moves_each_disk_rigidly(tmp_path):
+    """``--disk-jitter 1e-4 --seed 3``: each disk, its members and its mass
+    centre move by the same displacement of at most 1e-4 m, the fluid not
+    at all (the disks start above it)."""
+    from conftest import load_example
+    module = load_example('stirred_tank_mixing')
+    scenes = []
+    for extra in ([], ['--disk-jitter', '1e-4', '--seed', '3']):
+        app = module.StirredTankMixing()
+        app.setup(['-q', '-d', str(tmp_path / str(len(extra))), '--tf',
+                   '0.001'] + extra)
+        arrays = {pa.name: pa for pa in app.particles}
+        scenes.append((app.disk_centres()[0], arrays))
+    (c0, a0), (c1, a1) = scenes
+    shift = c1 - c0
+    assert 0 < np.linalg.norm(shift, axis=1).min() and \
+        np.linalg.norm(shift, axis=1).max() <= 1e-4
+    body = a0['disks'].body_id.astype(int)
+    np.testing.assert_array_equal(a1['disks'].body_id, body)
+    for name, shifts in (('disks', shift[body]), ('disk_bodies', shift)):
+        moved = np.c_[a1[name].x - a0[name].x, a1[name].y - a0[name].y]
+        np.testing.assert_allclose(moved, shifts, atol=1e-12)
+    np.testing.assert_array_equal(a1['fluid'].x, a0['fluid'].x)
+    np.testing.assert_array_equal(a1['fluid'].y, a0['fluid'].y)
 
 
 @pytest.mark.slow
