@@ -1977,59 +1977,84 @@ class ImpellerCaughtDisk(StudyVariants):
     def band_names(series):
         return [k for k in series if k.startswith('T_fluid_')]
 
+    def read_run(self, problem, name, case, opts):
+        """Run ``name``'s results and where they come from (its run or
+        record), and why the table cannot use them (None where it can)."""
+        res, source = record_or_results(problem, name, case, opts=opts,
+                                        since=self.since)
+        note = not_completed(res, source, case.input_path())
+        if not note and 'impeller' not in res['curves']:
+            note = ('%s without the impeller series (run its --post-process)'
+                    % source)
+        return res, source, note
+
     def run(self):
         self.make_output_dir()
         rows, curves = [], []
         for label, problem, name, case, opts in self.compared_runs():
-            res, source = record_or_results(problem, name, case, opts=opts,
-                                            since=self.since)
-            note = not_completed(res, source, case.input_path())
+            res, source, note = self.read_run(problem, name, case, opts)
             if note:
                 rows.append([label, note])
                 continue
-            if 'impeller' not in res['curves']:
-                rows.append([label, '%s without the impeller series (run '
-                             'its --post-process)' % source])
-                continue
             t, power = fluid_power(res, source)
-            series = {k: np.asarray(v)
-                      for k, v in res['curves']['impeller'].items()}
-            bands = self.band_names(series)
-            if self.plotted_band not in bands or any(
-                    self.band_names(c[4]) != bands for c in curves):
-                raise ValueError('%s: its impeller series has the bands %s, '
-                                 'not those of the other runs with %s.' % (
-                                     name, bands, self.plotted_band))
-            s = series['t']
-            caught = series['nearest_disk_r'] < self.blade_radius
+            series = self.impeller_series(name, res, curves)
             for a, b in self.windows:
                 if a >= res['t_final']:
                     break
                 b = min(b, res['t_final'])
-                window = (s >= a) & (s <= b)
-                rows.append([label, source, '%g-%g s' % (a, b),
-                             '%.0f' % window_mean(t, power, a, b),
-                             '%.3f' % (window_mean(
-                                 s, series['fluid_rate_inside'], a, b) /
-                                 window_mean(s, series['omega'], a, b))] +
-                            ['%.1f' % window_mean(s, series[k], a, b)
-                             for k in bands] +
-                            ['%.3f' % window_mean(s, series['nearest_disk_r'],
-                                                  a, b),
-                             '%d/%d' % (np.count_nonzero(caught[window]),
-                                        np.count_nonzero(window))])
+                rows.append([label, source, '%g-%g s' % (a, b)] +
+                            self.window_cells(t, power, series, a, b))
             curves.append((label, res['t_final'], t, power, series))
-        bands = self.band_names(curves[0][4]) if curves else []
         write_table(self.output_path('table.md'), [
-            'run', 'source', 'window', 'power into the fluid [W/m]',
-            "fluid's rotation inside the blades' circle / impeller's"] + [
+            'run', 'source', 'window'] + self.window_header(curves), rows)
+        self.plot(curves)
+
+    def impeller_series(self, name, res, curves):
+        """Run ``name``'s impeller series (from its results ``res``), as
+        arrays, checked to have the bands of those in ``curves``."""
+        series = {k: np.asarray(v)
+                  for k, v in res['curves']['impeller'].items()}
+        bands = self.band_names(series)
+        if self.plotted_band not in bands or any(
+                self.band_names(c[4]) != bands for c in curves):
+            raise ValueError('%s: its impeller series has the bands %s, '
+                             'not those of the other runs with %s.' % (
+                                 name, bands, self.plotted_band))
+        return series
+
+    def window_cells(self, t, power, series, a, b):
+        """A run's means over a <= t <= b: the power into the fluid
+        (``power`` at ``t``) and the impeller ``series``, and how many of its
+        outputs then have a disk inside the blades' circle."""
+        s = series['t']
+        return ['%.0f' % window_mean(t, power, a, b),
+                '%.3f' % (window_mean(s, series['fluid_rate_inside'], a, b) /
+                          window_mean(s, series['omega'], a, b))] + [
+            '%.1f' % window_mean(s, series[k], a, b)
+            for k in self.band_names(series)] + [
+            '%.3f' % window_mean(s, series['nearest_disk_r'], a, b),
+            '%d/%d' % self.outputs_caught(series, a, b)]
+
+    def outputs_caught(self, series, a, b):
+        """How many of the outputs over a <= t <= b in the impeller
+        ``series`` have a disk inside the blades' circle, and of how many."""
+        s = series['t']
+        window = (s >= a) & (s <= b)
+        caught = series['nearest_disk_r'][window] < self.blade_radius
+        return np.count_nonzero(caught), np.count_nonzero(window)
+
+    def window_header(self, curves):
+        """The headings of :meth:`window_cells`, with the bands of the runs
+        in ``curves``."""
+        bands = self.band_names(curves[0][4]) if curves else []
+        return ['power into the fluid [W/m]',
+                "fluid's rotation inside the blades' circle / impeller's"] + [
             'torque on the blades, r = %s [N m/m]' % k[len('T_fluid_'):]
             for k in bands] + [
             "nearest disk's distance from the shaft [m]",
-            "outputs with a disk's centre inside the blades' circle"], rows)
-        self.plot(curves)
+            "outputs with a disk's centre inside the blades' circle"]
 
-    def plot(self, curves):
+    def plot(self, curves, figure='caught_disk.png'):
         fig, axes = plt.subplots(3, 1, figsize=(6, 7), sharex=True)
         for label, t_final, t, power, series in curves:
             line = power_stairs(axes[0], t, power, t_final, self.bin_s,
@@ -2048,8 +2073,128 @@ class ImpellerCaughtDisk(StudyVariants):
         axes[2].set_ylim(0.0, 1.0)
         axes[2].set_xlabel('t [s]')
         fig.tight_layout()
-        fig.savefig(self.output_path('caught_disk.png'), dpi=200)
+        fig.savefig(self.output_path(figure), dpi=200)
         plt.close(fig)
+
+
+class ImpellerRepeats(ImpellerCaughtDisk):
+    """How often a disk is caught between the 1 m/s impeller's blades. The
+    disks' flow amplifies small differences, so a run is one sample of its
+    case: the study's 1 m/s impeller is run again to 5 s from starts with
+    each disk moved by up to 1e-4 m (``--disk-jitter``, D / 1100), four
+    times at the study's D/dx = 5 and twice at D/dx = 6 with alpha = delta
+    = 0.12 (:class:`ImpellerDissipation`'s run, in which a disk was caught),
+    beside :class:`ImpellerCaughtDisk`'s runs, which are one more sample of
+    each from the unmoved start.
+
+    ``table.md`` gives each run's means over 3-5 s (:meth:`window_cells`;
+    to the run's end where it ends sooner) and the closest a disk came to
+    the shaft from 2 s to the window's end; then, for each resolution and
+    dissipation with more than one run to 5 s, the power's mean, standard
+    deviation and range and how many runs had a disk's centre inside the
+    blades' circle at an output of 3-5 s; ``repeats.png`` the runs at
+    D/dx = 5 as ``caught_disk.png`` draws them. Each run is kept as a
+    record (``docs/records/impeller_repeats/``)."""
+    jitter = 1e-4
+    window = (3, 5)
+    # Disks first come inside the blades' circle at 1.9-2.5 s, where the
+    # cloud meets the spun-up impeller: the closest approach counts from 2 s.
+    approach_from = 2.0
+    # Seeds of the moved starts, by (D/dx, alpha = delta; None: the
+    # study's).
+    seeds = {(5, None): (1, 2, 3, 4), (6, 0.12): (1, 2)}
+
+    @property
+    def trials(self):
+        trials = {}
+        for (d_dx, alpha_delta), seeds in self.seeds.items():
+            case, changes = 'impeller_rho_1050_v1', {}
+            if d_dx != 5:
+                case += '_d_dx_%d' % d_dx
+                changes['d_dx'] = d_dx
+            if alpha_delta is not None:
+                case += '_alpha_delta_%g' % alpha_delta
+                changes.update(alpha=alpha_delta, delta=alpha_delta)
+            for seed in seeds:
+                trials['%s_disk_jitter_%g_seed_%d_tf_%g' % (
+                    case, self.jitter, seed, self.window[1])] = dict(
+                        changes, disk_jitter=self.jitter, seed=seed,
+                        tf=self.window[1])
+        return trials
+
+    def get_name(self):
+        return 'impeller_repeats'
+
+    def setup(self):
+        # Not ImpellerCaughtDisk.setup: the problem set up below sets up
+        # ImpellerDissipation itself.
+        StudyVariants.setup(self)
+        self.caught_disk = ImpellerCaughtDisk(self.sim_dir, self.out_dir)
+        self.caught_disk.setup()
+
+    def compared_runs(self):
+        """(label, problem, name, case, options) of each run:
+        ImpellerCaughtDisk's, then these."""
+        return self.caught_disk.compared_runs() + [
+            (n, self.get_name(), n, c, o)
+            for (n, o, _), c in zip(self.runs, self.cases)]
+
+    def run(self):
+        self.make_output_dir()
+        rows, curves, resolutions, samples = [], [], [], {}
+        a = self.window[0]
+        for label, problem, name, case, opts in self.compared_runs():
+            res, source, note = self.read_run(problem, name, case, opts)
+            if note:
+                rows.append([label, note])
+                continue
+            if res['t_final'] <= a:
+                rows.append([label, '%s, ending at %g s, before the window'
+                             % (source, res['t_final'])])
+                continue
+            t, power = fluid_power(res, source)
+            series = self.impeller_series(name, res, curves)
+            b = min(self.window[1], res['t_final'])
+            s = series['t']
+            cells = self.window_cells(t, power, series, a, b) + [
+                '%.3f' % series['nearest_disk_r'][
+                    (s >= self.approach_from) & (s <= b)].min()]
+            p = res['parameters']
+            rows.append([label, source, '%g' % p['d_dx'],
+                         '%g, %g' % (res['scheme']['alpha'],
+                                     res['scheme']['delta']),
+                         '%g m, seed %d' % (p['disk_jitter'], p['seed'])
+                         if p.get('disk_jitter') else 'none',
+                         '%g-%g s' % (a, b)] + cells)
+            curves.append((label, res['t_final'], t, power, series))
+            resolutions.append(p['d_dx'])
+            # Only runs over the whole window are samples of its mean (a
+            # shorter run, such as ImpellerCaughtDisk's to 4 s, is shown
+            # alone).
+            if res['t_final'] >= self.window[1] - 1e-9:
+                scheme = res['scheme']
+                caught = self.outputs_caught(series, a, b)[0] > 0
+                samples.setdefault((p['d_dx'], scheme['alpha'],
+                                    scheme['delta']), []).append(
+                    (window_mean(t, power, a, b), caught))
+        header = ['run', 'source', 'D/dx', 'alpha, delta', 'start moved by',
+                  'window'] + self.window_header(curves) + [
+            "closest disk to the shaft, %g s to the window's end [m]"
+            % self.approach_from]
+        for (d_dx, alpha, delta), runs in samples.items():
+            if len(runs) < 2:
+                continue
+            power = np.array([w for w, _ in runs])
+            rows.append(['the %d runs at D/dx = %g, alpha = %g, delta = %g' % (
+                len(runs), d_dx, alpha, delta), '', '%g' % d_dx,
+                '%g, %g' % (alpha, delta), '',
+                '%g-%g s' % self.window, '%.0f +- %.0f (%.0f-%.0f)' % (
+                    power.mean(), power.std(ddof=1), power.min(),
+                    power.max())] + [''] * (len(header) - 9) +
+                ['%d of %d runs' % (sum(c for _, c in runs), len(runs)), ''])
+        write_table(self.output_path('table.md'), header, rows)
+        self.plot([c for c, d_dx in zip(curves, resolutions) if d_dx == 5],
+                  'repeats.png')
 
 
 PROBLEMS = [PoiseuilleProfile, PoiseuilleErrorVsRunTime, HydrostaticPressure,
@@ -2059,7 +2204,7 @@ PROBLEMS = [PoiseuilleProfile, PoiseuilleErrorVsRunTime, HydrostaticPressure,
             CoupledExtremeCases, FastWaterEntry, StirredTankStudy,
             StirredTankResolution, StirredTankSafeguard, StirredTank3D,
             WallSafeguardRange, PaddleTurn, StudyResolution,
-            ImpellerDissipation, ImpellerCaughtDisk]
+            ImpellerDissipation, ImpellerCaughtDisk, ImpellerRepeats]
 
 SIMULATION_DIR, OUTPUT_DIR = 'outputs', os.path.join('manuscript', 'figures')
 

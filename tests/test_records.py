@@ -847,7 +847,7 @@ def test_study_resolution_sets_other_resolutions_beside_the_study(
 
 
 def synthetic_impeller_run(path, d_dx, alpha_delta, fluid_power,
-                           speed=3, t_final=11.0, caught=None):
+                           speed=3, t_final=11.0, caught=None, **options):
     """A made-up completed impeller run of density 1050 to ``t_final``,
     sampled every 0.05 s (every tenth, a record's, every 0.5 s), with scheme
     alpha = delta = ``alpha_delta``: the fluid's torque on the impeller
@@ -856,7 +856,8 @@ def synthetic_impeller_run(path, d_dx, alpha_delta, fluid_power,
     series, output every 0.5 s: the fluid turning at 0.9 of the impeller's
     rate inside the blades' circle and a disk 0.37 m from the shaft for a
     <= t < b (0.6 m otherwise), when the blades' stretch 0.3-0.4 m takes
-    +2 N m/m instead of -10."""
+    +2 N m/m instead of -10. Other ``options`` are added to its
+    parameters."""
     import subprocess
     head = subprocess.run(['git', 'rev-parse', 'HEAD'], cwd=ROOT,
                           capture_output=True, text=True).stdout.strip()
@@ -869,7 +870,7 @@ def synthetic_impeller_run(path, d_dx, alpha_delta, fluid_power,
            'parameters': dict(stirrer='impeller', speed=float(speed),
                               density=1050.0, body_guard='surface',
                               d_dx=float(d_dx), alpha=None, delta=None,
-                              final_time=t_final),
+                              final_time=t_final, **options),
            'scheme': {'body_guard': 'surface', 'alpha': alpha_delta,
                       'delta': alpha_delta},
            'errors': {'mean_lacey_last_quarter': 0.9,
@@ -993,3 +994,71 @@ def test_impeller_caught_disk_tables_the_flow_at_the_blades_by_window(
                            '0.600', '0/5 |']
     assert (tmp_path / 'figures' / 'impeller_caught_disk' /
             'caught_disk.png').exists()
+
+
+def test_impeller_repeats_count_the_runs_with_a_disk_between_the_blades(
+        tmp_path, monkeypatch, automate):
+    """``ImpellerRepeats``: the study's 1 m/s impeller to 5 s from starts
+    moved by up to 1e-4 m, four at D/dx = 5 and two at D/dx = 6 with alpha
+    = delta = 0.12, beside ImpellerCaughtDisk's runs; its table gives each
+    run's means over 3-5 s and, for each resolution with more than one run
+    to 5 s, the power's mean, spread and range and how many had a disk
+    between the blades then; and the closest a disk came from 2 s."""
+    problem = set_up(automate, automate.ImpellerRepeats, tmp_path,
+                     monkeypatch)
+    jitter = 'disk_jitter_0.0001_seed_%d_tf_5'
+    assert variant_changes(problem) == [
+        ('impeller_rho_1050_v1_' + jitter % seed,
+         dict(disk_jitter=1e-4, seed=seed, tf=5)) for seed in (1, 2, 3, 4)
+    ] + [('impeller_rho_1050_v1_d_dx_6_alpha_delta_0.12_' + jitter % seed,
+          dict(d_dx=6, alpha=0.12, delta=0.12, disk_jitter=1e-4, seed=seed,
+               tf=5)) for seed in (1, 2)]
+    assert all(c.job_info == automate.JOB for c in problem.cases)
+    runs = problem.compared_runs()
+    assert [r[2] for r in runs[:4]] == [
+        'impeller_rho_1050_v1_tf_7', 'impeller_rho_1050_v1_d_dx_6_tf_4',
+        'impeller_rho_1050_v1_d_dx_6_alpha_delta_0.12',
+        'impeller_rho_1050_v1_d_dx_7_alpha_delta_0.14_tf_6']
+    synthetic_impeller_run(runs[0][3].input_path(), 5, 0.1, 100.0, speed=1,
+                           t_final=7.0, caught=(9, 9))
+    synthetic_impeller_run(runs[2][3].input_path(), 6, 0.12, 50.0, speed=1,
+                           caught=(3, 5))
+    synthetic_impeller_run(runs[3][3].input_path(), 7, 0.14, 60.0, speed=1,
+                           t_final=6.0, caught=(9, 9))
+    # Seed 2's disk at D/dx = 5 rides between the blades over 3-4 s, seed
+    # 4's over 2-3 s, before the window.
+    for case, (d_dx, alpha), seed, power, caught in zip(
+            problem.cases, 4 * [(5, 0.1)] + 2 * [(6, 0.12)],
+            (1, 2, 3, 4, 1, 2), (100.0, 110.0, 90.0, 100.0, 70.0, 80.0),
+            ((9, 9), (3, 4), (9, 9), (2, 3), (9, 9), (9, 9))):
+        synthetic_impeller_run(case.input_path(), d_dx, alpha, power,
+                               speed=1, t_final=5.0, caught=caught,
+                               disk_jitter=1e-4, seed=seed)
+    problem.run()
+    lines = (tmp_path / 'figures' / 'impeller_repeats' / 'table.md'
+             ).read_text().splitlines()
+    header, rows = lines[0].split(' | '), [
+        [c.strip(' |') for c in r.split(' | ')] for r in lines[2:]]
+    assert all(len(r) == len(header) for r in rows if len(r) > 2)
+    assert [r[0] for r in rows] == [r[0] for r in runs] + [
+        'the 5 runs at D/dx = 5, alpha = 0.1, delta = 0.1',
+        'the 3 runs at D/dx = 6, alpha = 0.12, delta = 0.12']
+    assert rows[1][1] == 'not run'
+    # Every tenth sample over 3-5 s: twice the power before 2 s. D/dx = 7
+    # has one run: no summary.
+    assert [r[6] for r in rows if len(r) > 2] == [
+        '200', '100', '120', '200', '220', '180', '200', '140', '160',
+        '200 +- 14 (180-220)', '133 +- 31 (100-160)']
+    assert rows[0][2:5] == ['5', '0.1, 0.1', 'none']
+    # Seed 2: outputs at 3 and 3.5 s of 3, 3.5, ..., 5 s with the disk.
+    assert rows[5][2:6] == ['5', '0.1, 0.1', '0.0001 m, seed 2', '3-5 s']
+    assert rows[5][-2:] == ['2/5', '0.370'] and \
+        rows[4][-2:] == ['0/5', '0.600']
+    # Seed 4's disk came in at 2 and 2.5 s: none in the window, but the
+    # closest approach counts from 2 s.
+    assert rows[7][-2:] == ['0/5', '0.370']
+    assert rows[2][-2:] == ['4/5', '0.370'] and \
+        rows[8][2:4] == ['6', '0.12, 0.12']
+    assert [r[-2] for r in rows[-2:]] == ['1 of 5 runs', '1 of 3 runs']
+    assert (tmp_path / 'figures' / 'impeller_repeats' /
+            'repeats.png').exists()
