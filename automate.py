@@ -2082,8 +2082,8 @@ class ImpellerRepeats(ImpellerCaughtDisk):
     disks' flow amplifies small differences, so a run is one sample of its
     case: the study's 1 m/s impeller is run again to 5 s from starts with
     each disk moved by up to 1e-4 m (``--disk-jitter``, D / 1100), four
-    times at the study's D/dx = 5 and twice at D/dx = 6 with alpha = delta
-    = 0.12 (:class:`ImpellerDissipation`'s run, in which a disk was caught),
+    times at the study's D/dx = 5 and four times at D/dx = 6 with alpha =
+    delta = 0.12 (:class:`ImpellerDissipation`'s run, in which a disk was caught),
     beside :class:`ImpellerCaughtDisk`'s runs, which are one more sample of
     each from the unmoved start.
 
@@ -2102,7 +2102,7 @@ class ImpellerRepeats(ImpellerCaughtDisk):
     approach_from = 2.0
     # Seeds of the moved starts, by (D/dx, alpha = delta; None: the
     # study's).
-    seeds = {(5, None): (1, 2, 3, 4), (6, 0.12): (1, 2)}
+    seeds = {(5, None): (1, 2, 3, 4), (6, 0.12): (1, 2, 3, 4)}
 
     @property
     def trials(self):

@@ -999,7 +999,7 @@ def test_impeller_caught_disk_tables_the_flow_at_the_blades_by_window(
 def test_impeller_repeats_count_the_runs_with_a_disk_between_the_blades(
         tmp_path, monkeypatch, automate):
     """``ImpellerRepeats``: the study's 1 m/s impeller to 5 s from starts
-    moved by up to 1e-4 m, four at D/dx = 5 and two at D/dx = 6 with alpha
+    moved by up to 1e-4 m, four at D/dx = 5 and four at D/dx = 6 with alpha
     = delta = 0.12, beside ImpellerCaughtDisk's runs; its table gives each
     run's means over 3-5 s and, for each resolution with more than one run
     to 5 s, the power's mean, spread and range and how many had a disk
@@ -1012,7 +1012,7 @@ def test_impeller_repeats_count_the_runs_with_a_disk_between_the_blades(
          dict(disk_jitter=1e-4, seed=seed, tf=5)) for seed in (1, 2, 3, 4)
     ] + [('impeller_rho_1050_v1_d_dx_6_alpha_delta_0.12_' + jitter % seed,
           dict(d_dx=6, alpha=0.12, delta=0.12, disk_jitter=1e-4, seed=seed,
-               tf=5)) for seed in (1, 2)]
+               tf=5)) for seed in (1, 2, 3, 4)]
     assert all(c.job_info == automate.JOB for c in problem.cases)
     runs = problem.compared_runs()
     assert [r[2] for r in runs[:4]] == [
@@ -1026,11 +1026,13 @@ def test_impeller_repeats_count_the_runs_with_a_disk_between_the_blades(
     synthetic_impeller_run(runs[3][3].input_path(), 7, 0.14, 60.0, speed=1,
                            t_final=6.0, caught=(9, 9))
     # Seed 2's disk at D/dx = 5 rides between the blades over 3-4 s, seed
-    # 4's over 2-3 s, before the window.
+    # 4's over 2-3 s, before the window; seed 3's at D/dx = 6 over 4-5 s.
     for case, (d_dx, alpha), seed, power, caught in zip(
-            problem.cases, 4 * [(5, 0.1)] + 2 * [(6, 0.12)],
-            (1, 2, 3, 4, 1, 2), (100.0, 110.0, 90.0, 100.0, 70.0, 80.0),
-            ((9, 9), (3, 4), (9, 9), (2, 3), (9, 9), (9, 9))):
+            problem.cases, 4 * [(5, 0.1)] + 4 * [(6, 0.12)],
+            2 * (1, 2, 3, 4), (100.0, 110.0, 90.0, 100.0, 70.0, 80.0, 60.0,
+                               90.0),
+            ((9, 9), (3, 4), (9, 9), (2, 3), (9, 9), (9, 9), (4, 5),
+             (9, 9))):
         synthetic_impeller_run(case.input_path(), d_dx, alpha, power,
                                speed=1, t_final=5.0, caught=caught,
                                disk_jitter=1e-4, seed=seed)
@@ -1042,13 +1044,13 @@ def test_impeller_repeats_count_the_runs_with_a_disk_between_the_blades(
     assert all(len(r) == len(header) for r in rows if len(r) > 2)
     assert [r[0] for r in rows] == [r[0] for r in runs] + [
         'the 5 runs at D/dx = 5, alpha = 0.1, delta = 0.1',
-        'the 3 runs at D/dx = 6, alpha = 0.12, delta = 0.12']
+        'the 5 runs at D/dx = 6, alpha = 0.12, delta = 0.12']
     assert rows[1][1] == 'not run'
     # Every tenth sample over 3-5 s: twice the power before 2 s. D/dx = 7
     # has one run: no summary.
     assert [r[6] for r in rows if len(r) > 2] == [
         '200', '100', '120', '200', '220', '180', '200', '140', '160',
-        '200 +- 14 (180-220)', '133 +- 31 (100-160)']
+        '120', '180', '200 +- 14 (180-220)', '140 +- 32 (100-180)']
     assert rows[0][2:5] == ['5', '0.1, 0.1', 'none']
     # Seed 2: outputs at 3 and 3.5 s of 3, 3.5, ..., 5 s with the disk.
     assert rows[5][2:6] == ['5', '0.1, 0.1', '0.0001 m, seed 2', '3-5 s']
@@ -1059,6 +1061,8 @@ def test_impeller_repeats_count_the_runs_with_a_disk_between_the_blades(
     assert rows[7][-2:] == ['0/5', '0.370']
     assert rows[2][-2:] == ['4/5', '0.370'] and \
         rows[8][2:4] == ['6', '0.12, 0.12']
-    assert [r[-2] for r in rows[-2:]] == ['1 of 5 runs', '1 of 3 runs']
+    # Seed 3 at D/dx = 6: outputs at 4 and 4.5 s with the disk.
+    assert rows[10][-2:] == ['2/5', '0.370']
+    assert [r[-2] for r in rows[-2:]] == ['1 of 5 runs', '2 of 5 runs']
     assert (tmp_path / 'figures' / 'impeller_repeats' /
             'repeats.png').exists()
