@@ -51,7 +51,7 @@ from scipy.spatial import cKDTree
 
 from sph_dem.analysis import BodyHistory
 from sph_dem.app import StirredTankApplication, draw_disks
-from sph_dem.geometry import (add_surface_layer, ball, box_union,
+from sph_dem.geometry import (add_surface_layer, ball, box_union, jittered,
                               lattice_box, particle_array, round_bodies,
                               solid_body, still_water_tank, tank_faces,
                               union)
@@ -87,7 +87,7 @@ class StirredTank3D(StirredTankApplication):
     def consume_user_options(self):
         o = self.options
         require_positive('--d-dx', o.d_dx, 'Use 4 (default) or more.')
-        self.consume_stirred_tank_options()
+        self.consume_stirred_tank_options(D)
         self.dx = D / o.d_dx
         require_whole_cells('--d-dx', o.d_dx, self.dx, (LX, DEPTH,
                             TANK_HEIGHT), 'Use an even number: 4 (default), '
@@ -108,14 +108,17 @@ class StirredTank3D(StirredTankApplication):
                             kernel='WendlandQuintic')
 
     def sphere_centres(self):
-        """Centres of the block of spheres and their population."""
+        """Centres of the block of spheres, each moved by ``--disk-jitter``
+        (:func:`sph_dem.geometry.jittered`), and their population."""
         pitch = D + self.dx + 0.1 * D       # 0.1 D beyond the contact gap
         axes = [(np.arange(n) - 0.5 * (n - 1)) * pitch for n in BLOCK]
         x, y, z = np.meshgrid(*axes, indexing='ij')
         bottom = HUB_HEIGHT + 0.5 * BLADE[1] + self.dx + 0.1 * D + 0.5 * D
         centres = np.c_[x.ravel() + 0.5 * LX, y.ravel() - axes[1][0] + bottom,
                         z.ravel() + 0.5 * LZ]
-        return centres, (centres[:, 0] > 0.5 * LX).astype(int)
+        o = self.options
+        return (jittered(centres, o.disk_jitter, o.seed),
+                (centres[:, 0] > 0.5 * LX).astype(int))
 
     def impeller_shape(self):
         """inside(x, y, z) of the impeller (at rest) and its motion."""

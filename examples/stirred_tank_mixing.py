@@ -137,15 +137,6 @@ class StirredTankMixing(StirredTankApplication):
         group.add_argument('--lid', action='store_true', default=False,
                            help='Close the tank at the top of its walls (for '
                            'fast stirrers, whose jets overtop the walls).')
-        group.add_argument('--disk-jitter', type=float, default=0.0,
-                           dest='disk_jitter',
-                           help='Move each disk\'s start by a random '
-                           'displacement of up to this length [m] (drawn '
-                           'with --seed), for repeats of a case: the disks\' '
-                           'flow amplifies it, and each repeat is another '
-                           'sample of the case. At most 0.05 D (0.0055 m).')
-        group.add_argument('--seed', type=int, default=0,
-                           help='Seed of --disk-jitter\'s displacements.')
         self.add_stirred_tank_options(group)
 
     def consume_user_options(self):
@@ -160,15 +151,7 @@ class StirredTankMixing(StirredTankApplication):
                              'face half a D from the wall) to 6 (clear of '
                              'the disks\' left column) D, got %g.'
                              % o.paddle_turn)
-        # Neighbouring disks start 0.1 D beyond their contact gap (dx):
-        # each moved by up to half of that, they start at least the contact
-        # gap apart.
-        if not 0.0 <= o.disk_jitter <= 0.05 * D:
-            raise ValueError('--disk-jitter must be from 0 to 0.05 D = %g m '
-                             '(half the spare gap between neighbouring '
-                             'disks), got %g; repeats use about 1e-4 m.'
-                             % (0.05 * D, o.disk_jitter))
-        self.consume_stirred_tank_options()
+        self.consume_stirred_tank_options(D)
         self.dx = D / o.d_dx
         require_whole_cells('--d-dx', o.d_dx, self.dx, (WIDTH, DEPTH,
                             WALL_HEIGHT), 'Use a whole number: 5 (default) '

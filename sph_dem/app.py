@@ -447,13 +447,30 @@ class StirredTankApplication(SPHDEMApplication):
         group.add_argument('--snapshots', default=None,
                            help='Times of the snapshot figures [s], e.g. '
                            '0,2,5,11 (default: start, middle and end).')
+        group.add_argument('--disk-jitter', type=float, default=0.0,
+                           dest='disk_jitter',
+                           help='Move each disk\'s (3D: sphere\'s) start by a '
+                           'random displacement of up to this length [m] '
+                           '(drawn with --seed), for repeats of a case: the '
+                           'particles\' flow amplifies it, and each repeat is '
+                           'another sample of the case. At most 0.05 D.')
+        group.add_argument('--seed', type=int, default=0,
+                           help='Seed of --disk-jitter\'s displacements.')
         self.add_resume_option(group)
 
-    def consume_stirred_tank_options(self):
-        """Check the shared options; ``self.rho``: the two populations'
-        densities."""
+    def consume_stirred_tank_options(self, diameter):
+        """Check the shared options, for particles of ``diameter`` D that
+        start 0.1 D beyond their contact gap apart; ``self.rho``: the two
+        populations' densities."""
         from .validation import require_positive
         o = self.options
+        # Each particle moved by up to half the spare gap: neighbours start
+        # at least the contact gap apart.
+        if not 0.0 <= o.disk_jitter <= 0.05 * diameter:
+            raise ValueError('--disk-jitter must be from 0 to 0.05 D = %g m '
+                             '(half the spare gap between neighbouring '
+                             'particles), got %g; repeats use about D / '
+                             '1000.' % (0.05 * diameter, o.disk_jitter))
         require_positive('--speed', o.speed)
         require_positive('--density', o.density)
         require_positive('--hdx', o.hdx)

@@ -311,6 +311,16 @@ def test_stirred_tank_3d_resolution_must_fit_the_tank(run_example):
         run_example('stirred_tank_3d', 'StirredTank3D', '--d-dx', '5')
 
 
+def test_stirred_tank_3d_disk_jitter_is_bounded_by_its_spheres_gap(
+        run_example):
+    """``stirred_tank_3d.py --disk-jitter 0.0011``: beyond 0.05 D = 1 mm of
+    its spheres (D = 0.02 m), half their spare gap; the error gives it."""
+    with pytest.raises(ValueError, match='--disk-jitter must be from 0 to '
+                       '0.05 D = 0.001 m'):
+        run_example('stirred_tank_3d', 'StirredTank3D', '--disk-jitter',
+                    '0.0011')
+
+
 @pytest.mark.slow
 def test_stirred_tank_short_run_writes_its_study_outputs(run_example):
     """The 2D study's tank for its first 0.05 s (the disks still above the
@@ -381,31 +391,48 @@ def test_jittered_moves_each_point_within_its_ball_reproducibly():
         np.testing.assert_array_equal(jittered(points, 0.0, seed=7), points)
 
 
-@pytest.mark.slow
-def test_stirred_tank_disk_jitter_moves_each_disk_rigidly(tmp_path):
-    """``--disk-jitter 1e-4 --seed 3``: each disk, its members and its mass
-    centre move by the same displacement of at most 1e-4 m, the fluid not
-    at all (the disks start above it)."""
-    from conftest import load_example
-    module = load_example('stirred_tank_mixing')
+@pytest.mark.parametrize('example, cls, bodies', [
+    ('stirred_tank_mixing', 'StirredTankMixing', 'disks'),
+    ('stirred_tank_3d', 'StirredTank3D', 'spheres')])
+def test_stirred_tank_disk_jitter_moves_each_body_rigidly(tmp_path, example,
+                                                          cls, bodies):
+    """``--disk-jitter D/1000 --seed 3``: each disk (3D: sphere), its members
+    and its mass centre move by the same displacement of at most D/1000;
+    the populations stay. In 2D the fluid does not move (the disks start
+    above it); in 3D the spheres start in the water, and the fluid left out
+    of them follows: none within a radius of a moved centre."""
+    from conftest import example_scene, load_example
+    module = load_example(example)
+    jitter = module.D / 1000
     scenes = []
-    for extra in ([], ['--disk-jitter', '1e-4', '--seed', '3']):
-        app = module.StirredTankMixing()
-        app.setup(['-q', '-d', str(tmp_path / str(len(extra))), '--tf',
-                   '0.001'] + extra)
-        arrays = {pa.name: pa for pa in app.particles}
-        scenes.append((app.disk_centres()[0], arrays))
-    (c0, a0), (c1, a1) = scenes
+    for extra in ([], ['--disk-jitter', str(jitter), '--seed', '3']):
+        app = getattr(module, cls)()
+        arrays = example_scene(app, ['-q', '-d', str(tmp_path), '--tf',
+                                     '0.001'] + extra)
+        centres = getattr(app, {'disks': 'disk_centres'}.get(
+            bodies, 'sphere_centres'))()
+        scenes.append((centres, arrays))
+    ((c0, pop0), a0), ((c1, pop1), a1) = scenes
+    np.testing.assert_array_equal(pop1, pop0)
     shift = c1 - c0
+    dim = shift.shape[1]
     assert 0 < np.linalg.norm(shift, axis=1).min() and \
-        np.linalg.norm(shift, axis=1).max() <= 1e-4
-    body = a0['disks'].body_id.astype(int)
-    np.testing.assert_array_equal(a1['disks'].body_id, body)
-    for name, shifts in (('disks', shift[body]), ('disk_bodies', shift)):
-        moved = np.c_[a1[name].x - a0[name].x, a1[name].y - a0[name].y]
+        np.linalg.norm(shift, axis=1).max() <= jitter
+    body = a0[bodies].body_id.astype(int)
+    np.testing.assert_array_equal(a1[bodies].body_id, body)
+    axes = 'xyz'[:dim]
+    for name, shifts in ((bodies, shift[body]), (bodies[:-1] + '_bodies',
+                                                 shift)):
+        moved = np.c_[tuple(getattr(a1[name], k) - getattr(a0[name], k)
+                            for k in axes)]
         np.testing.assert_allclose(moved, shifts, atol=1e-12)
-    np.testing.assert_array_equal(a1['fluid'].x, a0['fluid'].x)
-    np.testing.assert_array_equal(a1['fluid'].y, a0['fluid'].y)
+    fluid = [np.c_[tuple(getattr(a['fluid'], k) for k in axes)]
+             for a in (a0, a1)]
+    if dim == 2:
+        np.testing.assert_array_equal(fluid[1], fluid[0])
+    else:
+        from scipy.spatial import cKDTree
+        assert cKDTree(c1).query(fluid[1])[0].min() > 0.5 * module.D
 
 
 @pytest.mark.slow
