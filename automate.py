@@ -1802,6 +1802,13 @@ def window_mean(t, values, start, end):
     return float(np.mean(values[(t >= start) & (t <= end)]))
 
 
+def spread(values, fmt):
+    """``values``' mean +- standard deviation (range), each as ``fmt``."""
+    return ('%s +- %s (%s-%s)' % (fmt, fmt, fmt, fmt)) % (
+        np.mean(values), np.std(values, ddof=1), np.min(values),
+        np.max(values))
+
+
 def power_stairs(ax, t, power, t_final, bin_s, label):
     """Draws on ``ax`` the power sampled at ``t`` as its means over bins of
     ``bin_s`` from 0 to ``t_final`` (:func:`window_mean`); returns the
@@ -2091,8 +2098,10 @@ class ImpellerRepeats(ImpellerCaughtDisk):
     to the run's end where it ends sooner) and the closest a disk came to
     the shaft from 2 s to the window's end; then, for each resolution and
     dissipation with more than one run to 5 s, the power's mean, standard
-    deviation and range and how many runs had a disk's centre inside the
-    blades' circle at an output of 3-5 s; ``repeats.png`` the runs at
+    deviation and range, how many runs had a disk's centre inside the
+    blades' circle at an output of 3-5 s, and the mean, spread and range of
+    the Lacey index over 3-5 s, whose spread between runs is to be set
+    beside each run's chance spread (the s.d. of random relabellings); ``repeats.png`` the runs at
     D/dx = 5 as ``caught_disk.png`` draws them. Each run is kept as a
     record (``docs/records/impeller_repeats/``)."""
     jitter = 1e-4
@@ -2156,9 +2165,14 @@ class ImpellerRepeats(ImpellerCaughtDisk):
             series = self.impeller_series(name, res, curves)
             b = min(self.window[1], res['t_final'])
             s = series['t']
+            mixing = {k: np.asarray(v)
+                      for k, v in res['curves']['mixing'].items()}
+            lacey = window_mean(mixing['t'], mixing['lacey'], a, b)
             cells = self.window_cells(t, power, series, a, b) + [
                 '%.3f' % series['nearest_disk_r'][
-                    (s >= self.approach_from) & (s <= b)].min()]
+                    (s >= self.approach_from) & (s <= b)].min(),
+                '%.3f' % lacey, '%.3f' % window_mean(
+                    mixing['t'], mixing['lacey_relabelled_sd'], a, b)]
             p = res['parameters']
             rows.append([label, source, '%g' % p['d_dx'],
                          '%g, %g' % (res['scheme']['alpha'],
@@ -2176,22 +2190,24 @@ class ImpellerRepeats(ImpellerCaughtDisk):
                 caught = self.outputs_caught(series, a, b)[0] > 0
                 samples.setdefault((p['d_dx'], scheme['alpha'],
                                     scheme['delta']), []).append(
-                    (window_mean(t, power, a, b), caught))
+                    (window_mean(t, power, a, b), caught, lacey))
         header = ['run', 'source', 'D/dx', 'alpha, delta', 'start moved by',
                   'window'] + self.window_header(curves) + [
             "closest disk to the shaft, %g s to the window's end [m]"
-            % self.approach_from]
+            % self.approach_from, 'Lacey index',
+            'Lacey s.d. of random relabellings']
         for (d_dx, alpha, delta), runs in samples.items():
             if len(runs) < 2:
                 continue
-            power = np.array([w for w, _ in runs])
-            rows.append(['the %d runs at D/dx = %g, alpha = %g, delta = %g' % (
+            power, caught, lacey = (np.array(v) for v in zip(*runs))
+            row = ['the %d runs at D/dx = %g, alpha = %g, delta = %g' % (
                 len(runs), d_dx, alpha, delta), '', '%g' % d_dx,
-                '%g, %g' % (alpha, delta), '',
-                '%g-%g s' % self.window, '%.0f +- %.0f (%.0f-%.0f)' % (
-                    power.mean(), power.std(ddof=1), power.min(),
-                    power.max())] + [''] * (len(header) - 9) +
-                ['%d of %d runs' % (sum(c for _, c in runs), len(runs)), ''])
+                '%g, %g' % (alpha, delta), '', '%g-%g s' % self.window] + [
+                ''] * (len(header) - 6)
+            row[6] = spread(power, '%.0f')
+            row[-4] = '%d of %d runs' % (np.count_nonzero(caught), len(runs))
+            row[-2] = spread(lacey, '%.3f')
+            rows.append(row)
         write_table(self.output_path('table.md'), header, rows)
         self.plot([c for c, d_dx in zip(curves, resolutions) if d_dx == 5],
                   'repeats.png')

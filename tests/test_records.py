@@ -847,7 +847,8 @@ def test_study_resolution_sets_other_resolutions_beside_the_study(
 
 
 def synthetic_impeller_run(path, d_dx, alpha_delta, fluid_power,
-                           speed=3, t_final=11.0, caught=None, **options):
+                           speed=3, t_final=11.0, caught=None, lacey=0.5,
+                           **options):
     """A made-up completed impeller run of density 1050 to ``t_final``,
     sampled every 0.05 s (every tenth, a record's, every 0.5 s), with scheme
     alpha = delta = ``alpha_delta``: the fluid's torque on the impeller
@@ -856,8 +857,9 @@ def synthetic_impeller_run(path, d_dx, alpha_delta, fluid_power,
     series, output every 0.5 s: the fluid turning at 0.9 of the impeller's
     rate inside the blades' circle and a disk 0.37 m from the shaft for a
     <= t < b (0.6 m otherwise), when the blades' stretch 0.3-0.4 m takes
-    +2 N m/m instead of -10. Other ``options`` are added to its
-    parameters."""
+    +2 N m/m instead of -10. Its Lacey index is ``lacey`` throughout, with
+    a chance spread (s.d. of random relabellings) of 0.1. Other
+    ``options`` are added to its parameters."""
     import subprocess
     head = subprocess.run(['git', 'rev-parse', 'HEAD'], cwd=ROOT,
                           capture_output=True, text=True).stdout.strip()
@@ -879,8 +881,11 @@ def synthetic_impeller_run(path, d_dx, alpha_delta, fluid_power,
                       'final_suspended_fraction': 0.9,
                       'mean_power_W': 170.0, 'largest_overlap_over_R': 0.0,
                       'fluid_volume_change_rel': 0.001},
-           'curves': {'mixing': {'t': t, **{k: [0.5] * n for k in (
-               'lacey', 'layering', 'mean_up', 'suspended', 'resting')}},
+           'curves': {'mixing': {'t': t, 'lacey': [lacey] * n,
+                                 'lacey_relabelled_sd': [0.1] * n,
+                                 **{k: [0.5] * n for k in (
+                                     'layering', 'mean_up', 'suspended',
+                                     'resting')}},
                'stirrer': {'t': t, 'v': [[0.0, 0.0, 0.0]] * n,
                            'omega': [[0.0, 0.0, rate]] * n,
                            'F_fluid': [[0.0, 0.0, 0.0]] * n,
@@ -1027,15 +1032,15 @@ def test_impeller_repeats_count_the_runs_with_a_disk_between_the_blades(
                            t_final=6.0, caught=(9, 9))
     # Seed 2's disk at D/dx = 5 rides between the blades over 3-4 s, seed
     # 4's over 2-3 s, before the window; seed 3's at D/dx = 6 over 4-5 s.
-    for case, (d_dx, alpha), seed, power, caught in zip(
+    for case, (d_dx, alpha), seed, power, caught, lacey in zip(
             problem.cases, 4 * [(5, 0.1)] + 4 * [(6, 0.12)],
             2 * (1, 2, 3, 4), (100.0, 110.0, 90.0, 100.0, 70.0, 80.0, 60.0,
                                90.0),
             ((9, 9), (3, 4), (9, 9), (2, 3), (9, 9), (9, 9), (4, 5),
-             (9, 9))):
+             (9, 9)), (0.6, 0.7, 0.8, 0.9, 0.5, 0.5, 0.5, 0.5)):
         synthetic_impeller_run(case.input_path(), d_dx, alpha, power,
                                speed=1, t_final=5.0, caught=caught,
-                               disk_jitter=1e-4, seed=seed)
+                               lacey=lacey, disk_jitter=1e-4, seed=seed)
     problem.run()
     lines = (tmp_path / 'figures' / 'impeller_repeats' / 'table.md'
              ).read_text().splitlines()
@@ -1054,15 +1059,20 @@ def test_impeller_repeats_count_the_runs_with_a_disk_between_the_blades(
     assert rows[0][2:5] == ['5', '0.1, 0.1', 'none']
     # Seed 2: outputs at 3 and 3.5 s of 3, 3.5, ..., 5 s with the disk.
     assert rows[5][2:6] == ['5', '0.1, 0.1', '0.0001 m, seed 2', '3-5 s']
-    assert rows[5][-2:] == ['2/5', '0.370'] and \
-        rows[4][-2:] == ['0/5', '0.600']
+    assert rows[5][-4:-2] == ['2/5', '0.370'] and \
+        rows[4][-4:-2] == ['0/5', '0.600']
     # Seed 4's disk came in at 2 and 2.5 s: none in the window, but the
     # closest approach counts from 2 s.
-    assert rows[7][-2:] == ['0/5', '0.370']
-    assert rows[2][-2:] == ['4/5', '0.370'] and \
+    assert rows[7][-4:-2] == ['0/5', '0.370']
+    assert rows[2][-4:-2] == ['4/5', '0.370'] and \
         rows[8][2:4] == ['6', '0.12, 0.12']
     # Seed 3 at D/dx = 6: outputs at 4 and 4.5 s with the disk.
-    assert rows[10][-2:] == ['2/5', '0.370']
-    assert [r[-2] for r in rows[-2:]] == ['1 of 5 runs', '2 of 5 runs']
+    assert rows[10][-4:-2] == ['2/5', '0.370']
+    assert [r[-4] for r in rows[-2:]] == ['1 of 5 runs', '2 of 5 runs']
+    # The Lacey index of each run and its chance spread; over the five at
+    # D/dx = 5 (0.5, 0.6, ..., 0.9), 0.7 with s.d. 0.158.
+    assert rows[4][-2:] == ['0.600', '0.100']
+    assert [r[-2] for r in rows[-2:]] == ['0.700 +- 0.158 (0.500-0.900)',
+                                          '0.500 +- 0.000 (0.500-0.500)']
     assert (tmp_path / 'figures' / 'impeller_repeats' /
             'repeats.png').exists()
