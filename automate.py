@@ -2098,17 +2098,23 @@ class ImpellerRepeats(ImpellerCaughtDisk):
     to the run's end where it ends sooner) and the closest a disk came to
     the shaft from 2 s to the window's end; then, for each resolution and
     dissipation with more than one run to 5 s, the power's mean, standard
-    deviation and range, how many runs had a disk's centre inside the
-    blades' circle at an output of 3-5 s, and the mean, spread and range of
-    the Lacey index over 3-5 s, whose spread between runs is to be set
-    beside each run's chance spread (the s.d. of random relabellings); ``repeats.png`` the runs at
-    D/dx = 5 as ``caught_disk.png`` draws them. Each run is kept as a
-    record (``docs/records/impeller_repeats/``)."""
+    deviation and range, how many runs had a caught disk (a disk's centre
+    inside the blades' circle at more than half the outputs of 3-5 s; a
+    disk that passes the blades' tips and leaves is not one), and the mean,
+    spread and range of the Lacey index over 3-5 s beside the runs' mean
+    chance spread (the s.d. of random relabellings); ``repeats.png`` the
+    runs at D/dx = 5 as ``caught_disk.png`` draws them. Each run is kept as
+    a record (``docs/records/impeller_repeats/``)."""
     jitter = 1e-4
     window = (3, 5)
     # Disks first come inside the blades' circle at 1.9-2.5 s, where the
     # cloud meets the spun-up impeller: the closest approach counts from 2 s.
     approach_from = 2.0
+    # A run caught a disk where a disk's centre is inside the blades'
+    # circle at more than this fraction of the window's outputs (the caught
+    # disk of ImpellerDissipation's D/dx = 6 run: all; disks passing the
+    # tips and leaving: up to a quarter).
+    caught_fraction = 0.5
     # Seeds of the moved starts, by (D/dx, alpha = delta; None: the
     # study's).
     seeds = {(5, None): (1, 2, 3, 4), (6, 0.12): (1, 2, 3, 4)}
@@ -2148,6 +2154,15 @@ class ImpellerRepeats(ImpellerCaughtDisk):
             (n, self.get_name(), n, c, o)
             for (n, o, _), c in zip(self.runs, self.cases)]
 
+    def read_run(self, problem, name, case, opts):
+        """As :meth:`ImpellerCaughtDisk.read_run`, and a note where the run
+        lacks the Lacey index's chance spread."""
+        res, source, note = ImpellerCaughtDisk.read_run(self, problem, name,
+                                                        case, opts)
+        if not note and 'lacey_relabelled_sd' not in res['curves']['mixing']:
+            note = '%s without the Lacey index\'s chance spread' % source
+        return res, source, note
+
     def run(self):
         self.make_output_dir()
         rows, curves, resolutions, samples = [], [], [], {}
@@ -2167,12 +2182,12 @@ class ImpellerRepeats(ImpellerCaughtDisk):
             s = series['t']
             mixing = {k: np.asarray(v)
                       for k, v in res['curves']['mixing'].items()}
-            lacey = window_mean(mixing['t'], mixing['lacey'], a, b)
+            lacey, chance = (window_mean(mixing['t'], mixing[k], a, b) for k
+                             in ('lacey', 'lacey_relabelled_sd'))
             cells = self.window_cells(t, power, series, a, b) + [
                 '%.3f' % series['nearest_disk_r'][
                     (s >= self.approach_from) & (s <= b)].min(),
-                '%.3f' % lacey, '%.3f' % window_mean(
-                    mixing['t'], mixing['lacey_relabelled_sd'], a, b)]
+                '%.3f' % lacey, '%.3f' % chance]
             p = res['parameters']
             rows.append([label, source, '%g' % p['d_dx'],
                          '%g, %g' % (res['scheme']['alpha'],
@@ -2187,10 +2202,12 @@ class ImpellerRepeats(ImpellerCaughtDisk):
             # alone).
             if res['t_final'] >= self.window[1] - 1e-9:
                 scheme = res['scheme']
-                caught = self.outputs_caught(series, a, b)[0] > 0
+                inside, outputs = self.outputs_caught(series, a, b)
                 samples.setdefault((p['d_dx'], scheme['alpha'],
                                     scheme['delta']), []).append(
-                    (window_mean(t, power, a, b), caught, lacey))
+                    (window_mean(t, power, a, b),
+                     inside > self.caught_fraction * outputs,
+                     lacey, chance))
         header = ['run', 'source', 'D/dx', 'alpha, delta', 'start moved by',
                   'window'] + self.window_header(curves) + [
             "closest disk to the shaft, %g s to the window's end [m]"
@@ -2199,15 +2216,19 @@ class ImpellerRepeats(ImpellerCaughtDisk):
         for (d_dx, alpha, delta), runs in samples.items():
             if len(runs) < 2:
                 continue
-            power, caught, lacey = (np.array(v) for v in zip(*runs))
-            row = ['the %d runs at D/dx = %g, alpha = %g, delta = %g' % (
-                len(runs), d_dx, alpha, delta), '', '%g' % d_dx,
-                '%g, %g' % (alpha, delta), '', '%g-%g s' % self.window] + [
-                ''] * (len(header) - 6)
-            row[6] = spread(power, '%.0f')
-            row[-4] = '%d of %d runs' % (np.count_nonzero(caught), len(runs))
-            row[-2] = spread(lacey, '%.3f')
-            rows.append(row)
+            power, caught, lacey, chance = (np.array(v) for v in zip(*runs))
+            cells = {
+                'run': 'the %d runs at D/dx = %g, alpha = %g, delta = %g' % (
+                    len(runs), d_dx, alpha, delta),
+                'D/dx': '%g' % d_dx, 'alpha, delta': '%g, %g' % (alpha, delta),
+                'window': '%g-%g s' % self.window,
+                'power into the fluid [W/m]': spread(power, '%.0f'),
+                "outputs with a disk's centre inside the blades' circle":
+                    '%d of %d runs caught a disk' % (np.count_nonzero(caught),
+                                                     len(runs)),
+                'Lacey index': spread(lacey, '%.3f'),
+                'Lacey s.d. of random relabellings': '%.3f' % chance.mean()}
+            rows.append([cells.get(h, '') for h in header])
         write_table(self.output_path('table.md'), header, rows)
         self.plot([c for c, d_dx in zip(curves, resolutions) if d_dx == 5],
                   'repeats.png')

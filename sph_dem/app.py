@@ -471,6 +471,9 @@ class StirredTankApplication(SPHDEMApplication):
                              '(half the spare gap between neighbouring '
                              'particles), got %g; repeats use about D / '
                              '1000.' % (0.05 * diameter, o.disk_jitter))
+        if o.seed < 0:
+            raise ValueError('--seed must be a whole number from 0, got %d.'
+                             % o.seed)
         require_positive('--speed', o.speed)
         require_positive('--density', o.density)
         require_positive('--hdx', o.hdx)

@@ -1030,13 +1030,15 @@ def test_impeller_repeats_count_the_runs_with_a_disk_between_the_blades(
                            caught=(3, 5))
     synthetic_impeller_run(runs[3][3].input_path(), 7, 0.14, 60.0, speed=1,
                            t_final=6.0, caught=(9, 9))
-    # Seed 2's disk at D/dx = 5 rides between the blades over 3-4 s, seed
-    # 4's over 2-3 s, before the window; seed 3's at D/dx = 6 over 4-5 s.
+    # Seed 2's disk at D/dx = 5 rides between the blades over 3-4.6 s, at
+    # more than half the window's outputs: caught; seed 4's over 2-3 s,
+    # before the window; seed 3's at D/dx = 6 over 4-5 s, at two outputs of
+    # five: a disk passing the tips, not caught.
     for case, (d_dx, alpha), seed, power, caught, lacey in zip(
             problem.cases, 4 * [(5, 0.1)] + 4 * [(6, 0.12)],
             2 * (1, 2, 3, 4), (100.0, 110.0, 90.0, 100.0, 70.0, 80.0, 60.0,
                                90.0),
-            ((9, 9), (3, 4), (9, 9), (2, 3), (9, 9), (9, 9), (4, 5),
+            ((9, 9), (3, 4.6), (9, 9), (2, 3), (9, 9), (9, 9), (4, 5),
              (9, 9)), (0.6, 0.7, 0.8, 0.9, 0.5, 0.5, 0.5, 0.5)):
         synthetic_impeller_run(case.input_path(), d_dx, alpha, power,
                                speed=1, t_final=5.0, caught=caught,
@@ -1057,9 +1059,9 @@ def test_impeller_repeats_count_the_runs_with_a_disk_between_the_blades(
         '200', '100', '120', '200', '220', '180', '200', '140', '160',
         '120', '180', '200 +- 14 (180-220)', '140 +- 32 (100-180)']
     assert rows[0][2:5] == ['5', '0.1, 0.1', 'none']
-    # Seed 2: outputs at 3 and 3.5 s of 3, 3.5, ..., 5 s with the disk.
+    # Seed 2: outputs at 3 to 4.5 s of 3, 3.5, ..., 5 s with the disk.
     assert rows[5][2:6] == ['5', '0.1, 0.1', '0.0001 m, seed 2', '3-5 s']
-    assert rows[5][-4:-2] == ['2/5', '0.370'] and \
+    assert rows[5][-4:-2] == ['4/5', '0.370'] and \
         rows[4][-4:-2] == ['0/5', '0.600']
     # Seed 4's disk came in at 2 and 2.5 s: none in the window, but the
     # closest approach counts from 2 s.
@@ -1068,11 +1070,13 @@ def test_impeller_repeats_count_the_runs_with_a_disk_between_the_blades(
         rows[8][2:4] == ['6', '0.12, 0.12']
     # Seed 3 at D/dx = 6: outputs at 4 and 4.5 s with the disk.
     assert rows[10][-4:-2] == ['2/5', '0.370']
-    assert [r[-4] for r in rows[-2:]] == ['1 of 5 runs', '2 of 5 runs']
+    # Caught: seed 2 at D/dx = 5; ImpellerDissipation's run (4/5) at 6.
+    assert [r[-4] for r in rows[-2:]] == ['1 of 5 runs caught a disk'] * 2
     # The Lacey index of each run and its chance spread; over the five at
     # D/dx = 5 (0.5, 0.6, ..., 0.9), 0.7 with s.d. 0.158.
     assert rows[4][-2:] == ['0.600', '0.100']
-    assert [r[-2] for r in rows[-2:]] == ['0.700 +- 0.158 (0.500-0.900)',
-                                          '0.500 +- 0.000 (0.500-0.500)']
+    assert [r[-2:] for r in rows[-2:]] == [
+        ['0.700 +- 0.158 (0.500-0.900)', '0.100'],
+        ['0.500 +- 0.000 (0.500-0.500)', '0.100']]
     assert (tmp_path / 'figures' / 'impeller_repeats' /
             'repeats.png').exists()

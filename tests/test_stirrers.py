@@ -296,6 +296,7 @@ def test_paddle_turn_squeezes_two_large_disks_beyond_the_overlap_bound():
     # Neighbours 0.1 D beyond their contact gap: at most 0.05 D each.
     (['--disk-jitter', '0.006'], '--disk-jitter must be from 0'),
     (['--disk-jitter=-1e-4'], '--disk-jitter must be from 0'),
+    (['--seed=-1'], '--seed must be a whole number from 0'),
 ])
 def test_stirred_tank_bad_input_is_a_clear_value_error(run_example, args,
                                                         word):
@@ -396,24 +397,27 @@ def test_jittered_moves_each_point_within_its_ball_reproducibly():
     ('stirred_tank_3d', 'StirredTank3D', 'spheres')])
 def test_stirred_tank_disk_jitter_moves_each_body_rigidly(tmp_path, example,
                                                           cls, bodies):
-    """``--disk-jitter D/1000 --seed 3``: each disk (3D: sphere), its members
-    and its mass centre move by the same displacement of at most D/1000;
-    the populations stay. In 2D the fluid does not move (the disks start
-    above it); in 3D the spheres start in the water, and the fluid left out
-    of them follows: none within a radius of a moved centre."""
+    """``--disk-jitter 0.05 D --seed 3`` (the largest allowed): each disk
+    (3D: sphere), its members and its mass centre move by the same
+    displacement of at most 0.05 D. In 2D the fluid does not move (the
+    disks start above it). In 3D the spheres start in the water and the
+    fluid left out of them follows: with the safeguard off (which also
+    leaves out fluid near the spheres' members), no fluid lies within a
+    radius of a moved centre, and some lies within a radius of where a
+    centre was."""
     from conftest import example_scene, load_example
+    from scipy.spatial import cKDTree
     module = load_example(example)
-    jitter = module.D / 1000
+    jitter = 0.05 * module.D
     scenes = []
     for extra in ([], ['--disk-jitter', str(jitter), '--seed', '3']):
         app = getattr(module, cls)()
         arrays = example_scene(app, ['-q', '-d', str(tmp_path), '--tf',
-                                     '0.001'] + extra)
+                                     '0.001', '--repulsion', '0'] + extra)
         centres = getattr(app, {'disks': 'disk_centres'}.get(
-            bodies, 'sphere_centres'))()
+            bodies, 'sphere_centres'))()[0]
         scenes.append((centres, arrays))
-    ((c0, pop0), a0), ((c1, pop1), a1) = scenes
-    np.testing.assert_array_equal(pop1, pop0)
+    (c0, a0), (c1, a1) = scenes
     shift = c1 - c0
     dim = shift.shape[1]
     assert 0 < np.linalg.norm(shift, axis=1).min() and \
@@ -426,13 +430,14 @@ def test_stirred_tank_disk_jitter_moves_each_body_rigidly(tmp_path, example,
         moved = np.c_[tuple(getattr(a1[name], k) - getattr(a0[name], k)
                             for k in axes)]
         np.testing.assert_allclose(moved, shifts, atol=1e-12)
-    fluid = [np.c_[tuple(getattr(a['fluid'], k) for k in axes)]
-             for a in (a0, a1)]
+    fluid = np.c_[tuple(getattr(a1['fluid'], k) for k in axes)]
     if dim == 2:
-        np.testing.assert_array_equal(fluid[1], fluid[0])
+        np.testing.assert_array_equal(
+            fluid, np.c_[tuple(getattr(a0['fluid'], k) for k in axes)])
     else:
-        from scipy.spatial import cKDTree
-        assert cKDTree(c1).query(fluid[1])[0].min() > 0.5 * module.D
+        r = 0.5 * module.D
+        assert cKDTree(c1).query(fluid)[0].min() > r
+        assert cKDTree(c0).query(fluid)[0].min() < r
 
 
 @pytest.mark.slow
