@@ -2088,7 +2088,7 @@ class ImpellerRepeats(ImpellerCaughtDisk):
     """How often a disk is caught between the 1 m/s impeller's blades. The
     disks' flow amplifies small differences, so a run is one sample of its
     case: the study's 1 m/s impeller is run again to 5 s from starts with
-    each disk moved by up to 1e-4 m (``--disk-jitter``, D / 1100), four
+    each disk moved by up to 1e-4 m (``--disk-jitter``, D / 1100), five
     times at the study's D/dx = 5 and four times at D/dx = 6 with alpha =
     delta = 0.12 (:class:`ImpellerDissipation`'s run, in which a disk was caught),
     beside :class:`ImpellerCaughtDisk`'s runs, which are one more sample of
@@ -2117,7 +2117,7 @@ class ImpellerRepeats(ImpellerCaughtDisk):
     caught_fraction = 0.5
     # Seeds of the moved starts, by (D/dx, alpha = delta; None: the
     # study's).
-    seeds = {(5, None): (1, 2, 3, 4), (6, 0.12): (1, 2, 3, 4)}
+    seeds = {(5, None): (1, 2, 3, 4, 5), (6, 0.12): (1, 2, 3, 4)}
 
     @property
     def trials(self):

@@ -1004,7 +1004,7 @@ def test_impeller_caught_disk_tables_the_flow_at_the_blades_by_window(
 def test_impeller_repeats_count_the_runs_with_a_disk_between_the_blades(
         tmp_path, monkeypatch, automate):
     """``ImpellerRepeats``: the study's 1 m/s impeller to 5 s from starts
-    moved by up to 1e-4 m, four at D/dx = 5 and four at D/dx = 6 with alpha
+    moved by up to 1e-4 m, five at D/dx = 5 and four at D/dx = 6 with alpha
     = delta = 0.12, beside ImpellerCaughtDisk's runs; its table gives each
     run's means over 3-5 s and, for each resolution with more than one run
     to 5 s, the power's mean, spread and range and how many had a disk
@@ -1014,8 +1014,8 @@ def test_impeller_repeats_count_the_runs_with_a_disk_between_the_blades(
     jitter = 'disk_jitter_0.0001_seed_%d_tf_5'
     assert variant_changes(problem) == [
         ('impeller_rho_1050_v1_' + jitter % seed,
-         dict(disk_jitter=1e-4, seed=seed, tf=5)) for seed in (1, 2, 3, 4)
-    ] + [('impeller_rho_1050_v1_d_dx_6_alpha_delta_0.12_' + jitter % seed,
+         dict(disk_jitter=1e-4, seed=seed, tf=5))
+        for seed in (1, 2, 3, 4, 5)] + [('impeller_rho_1050_v1_d_dx_6_alpha_delta_0.12_' + jitter % seed,
           dict(d_dx=6, alpha=0.12, delta=0.12, disk_jitter=1e-4, seed=seed,
                tf=5)) for seed in (1, 2, 3, 4)]
     assert all(c.job_info == automate.JOB for c in problem.cases)
@@ -1033,9 +1033,11 @@ def test_impeller_repeats_count_the_runs_with_a_disk_between_the_blades(
     # Seed 2's disk at D/dx = 5 rides between the blades over 3-4.6 s, at
     # more than half the window's outputs: caught; seed 4's over 2-3 s,
     # before the window; seed 3's at D/dx = 6 over 4-5 s, at two outputs of
-    # five: a disk passing the tips, not caught.
+    # five: a disk passing the tips, not caught. Seed 5 at D/dx = 5 has not
+    # run.
     for case, (d_dx, alpha), seed, power, caught, lacey in zip(
-            problem.cases, 4 * [(5, 0.1)] + 4 * [(6, 0.12)],
+            problem.cases[:4] + problem.cases[5:],
+            4 * [(5, 0.1)] + 4 * [(6, 0.12)],
             2 * (1, 2, 3, 4), (100.0, 110.0, 90.0, 100.0, 70.0, 80.0, 60.0,
                                90.0),
             ((9, 9), (3, 4.6), (9, 9), (2, 3), (9, 9), (9, 9), (4, 5),
@@ -1052,7 +1054,7 @@ def test_impeller_repeats_count_the_runs_with_a_disk_between_the_blades(
     assert [r[0] for r in rows] == [r[0] for r in runs] + [
         'the 5 runs at D/dx = 5, alpha = 0.1, delta = 0.1',
         'the 5 runs at D/dx = 6, alpha = 0.12, delta = 0.12']
-    assert rows[1][1] == 'not run'
+    assert rows[1][1] == rows[8][1] == 'not run'
     # Every tenth sample over 3-5 s: twice the power before 2 s. D/dx = 7
     # has one run: no summary.
     assert [r[6] for r in rows if len(r) > 2] == [
@@ -1067,9 +1069,9 @@ def test_impeller_repeats_count_the_runs_with_a_disk_between_the_blades(
     # closest approach counts from 2 s.
     assert rows[7][-4:-2] == ['0/5', '0.370']
     assert rows[2][-4:-2] == ['4/5', '0.370'] and \
-        rows[8][2:4] == ['6', '0.12, 0.12']
+        rows[9][2:4] == ['6', '0.12, 0.12']
     # Seed 3 at D/dx = 6: outputs at 4 and 4.5 s with the disk.
-    assert rows[10][-4:-2] == ['2/5', '0.370']
+    assert rows[11][-4:-2] == ['2/5', '0.370']
     # Caught: seed 2 at D/dx = 5; ImpellerDissipation's run (4/5) at 6.
     assert [r[-4] for r in rows[-2:]] == ['1 of 5 runs caught a disk'] * 2
     # The Lacey index of each run and its chance spread; over the five at
