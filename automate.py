@@ -1783,16 +1783,23 @@ class StudyResolution(StudyVariants):
         return row[:2] + [''] * 3 + row[2:]
 
 
-def fluid_power(res, source):
-    """A stirred-tank run's power into the fluid [W/m], from the fluid's
-    force and torque on the stirrer (:func:`sph_dem.stirrers.
-    stirrer_power`), as ``(t, power)`` at every tenth sample, a record's
-    (``source`` 'record') or a run's alike, so that a run's numbers do not
-    change when its outputs are gone."""
-    from sph_dem.stirrers import stirrer_power
+def stirrer_series(res, source):
+    """A stirred-tank run's stirrer series as arrays at every tenth sample,
+    a record's (``source`` 'record') or a run's alike, so that a run's
+    numbers do not change when its outputs are gone."""
     st = {k: np.asarray(v) for k, v in res['curves']['stirrer'].items()}
     if source == 'run':
         st = {k: v[::RECORD_EVERY] for k, v in st.items()}
+    return st
+
+
+def fluid_power(res, source):
+    """A stirred-tank run's power into the fluid [W/m], from the fluid's
+    force and torque on the stirrer (:func:`sph_dem.stirrers.
+    stirrer_power`), as ``(t, power)`` at every tenth sample
+    (:func:`stirrer_series`)."""
+    from sph_dem.stirrers import stirrer_power
+    st = stirrer_series(res, source)
     return st['t'], stirrer_power(st['F_fluid'], st['T_fluid'], st['v'],
                                   st['omega'])
 
@@ -2100,7 +2107,9 @@ class ImpellerRepeats(ImpellerCaughtDisk):
     dissipation with more than one run to 5 s, the power's mean, standard
     deviation and range, how many runs had a caught disk (a disk's centre
     inside the blades' circle at more than half the outputs of 3-5 s; a
-    disk that passes the blades' tips and leaves is not one), and the mean,
+    disk that passes the blades' tips and leaves is not one), how many had
+    a disk ride a blade (touching the blades at more than half the
+    samples; each run's power into the disks is given too), and the mean,
     spread and range of the Lacey index over 3-5 s beside the runs' mean
     chance spread (the s.d. of random relabellings); ``repeats.png`` the
     runs at D/dx = 5 as ``caught_disk.png`` draws them. Each run is kept as
@@ -2113,7 +2122,8 @@ class ImpellerRepeats(ImpellerCaughtDisk):
     # A run caught a disk where a disk's centre is inside the blades'
     # circle at more than this fraction of the window's outputs (the caught
     # disk of ImpellerDissipation's D/dx = 6 run: all; disks passing the
-    # tips and leaving: up to a quarter).
+    # tips and leaving: up to a quarter), and had one ride a blade where a
+    # disk touches the blades at more than this fraction of its samples.
     caught_fraction = 0.5
     # Seeds of the moved starts, by (D/dx, alpha = delta; None: the
     # study's).
@@ -2154,6 +2164,21 @@ class ImpellerRepeats(ImpellerCaughtDisk):
             (n, self.get_name(), n, c, o)
             for (n, o, _), c in zip(self.runs, self.cases)]
 
+    def blade_contact(self, res, source, a, b):
+        """A run's power into the disks through their contact with the blades
+        over a <= t <= b [W/m], and at how many of its samples then (every
+        tenth, :func:`stirrer_series`) a disk touches the blades, of how
+        many."""
+        from sph_dem.stirrers import stirrer_power
+        st = stirrer_series(res, source)
+        window = (st['t'] >= a) & (st['t'] <= b)
+        power = stirrer_power(st['F_particles'], st['T_particles'], st['v'],
+                              st['omega'])
+        touching = np.any(st['F_particles'][window] != 0, axis=1) | np.any(
+            st['T_particles'][window] != 0, axis=1)
+        return (float(power[window].mean()), int(np.count_nonzero(touching)),
+                int(np.count_nonzero(window)))
+
     def read_run(self, problem, name, case, opts):
         """As :meth:`ImpellerCaughtDisk.read_run`, and a note where the run
         lacks the Lacey index's chance spread."""
@@ -2184,10 +2209,13 @@ class ImpellerRepeats(ImpellerCaughtDisk):
                       for k, v in res['curves']['mixing'].items()}
             lacey, chance = (window_mean(mixing['t'], mixing[k], a, b) for k
                              in ('lacey', 'lacey_relabelled_sd'))
+            disks_power, touching, samples_in = self.blade_contact(
+                res, source, a, b)
             cells = self.window_cells(t, power, series, a, b) + [
                 '%.3f' % series['nearest_disk_r'][
                     (s >= self.approach_from) & (s <= b)].min(),
-                '%.3f' % lacey, '%.3f' % chance]
+                '%.3f' % lacey, '%.3f' % chance, '%.0f' % disks_power,
+                '%d/%d' % (touching, samples_in)]
             p = res['parameters']
             rows.append([label, source, '%g' % p['d_dx'],
                          '%g, %g' % (res['scheme']['alpha'],
@@ -2207,16 +2235,19 @@ class ImpellerRepeats(ImpellerCaughtDisk):
                                     scheme['delta']), []).append(
                     (window_mean(t, power, a, b),
                      inside > self.caught_fraction * outputs,
+                     touching > self.caught_fraction * samples_in,
                      lacey, chance))
         header = ['run', 'source', 'D/dx', 'alpha, delta', 'start moved by',
                   'window'] + self.window_header(curves) + [
             "closest disk to the shaft, %g s to the window's end [m]"
             % self.approach_from, 'Lacey index',
-            'Lacey s.d. of random relabellings']
+            'Lacey s.d. of random relabellings', 'power into the disks [W/m]',
+            'samples with a disk touching the blades']
         for (d_dx, alpha, delta), runs in samples.items():
             if len(runs) < 2:
                 continue
-            power, caught, lacey, chance = (np.array(v) for v in zip(*runs))
+            power, caught, riding, lacey, chance = (np.array(v)
+                                                    for v in zip(*runs))
             cells = {
                 'run': 'the %d runs at D/dx = %g, alpha = %g, delta = %g' % (
                     len(runs), d_dx, alpha, delta),
@@ -2227,7 +2258,10 @@ class ImpellerRepeats(ImpellerCaughtDisk):
                     '%d of %d runs caught a disk' % (np.count_nonzero(caught),
                                                      len(runs)),
                 'Lacey index': spread(lacey, '%.3f'),
-                'Lacey s.d. of random relabellings': '%.3f' % chance.mean()}
+                'Lacey s.d. of random relabellings': '%.3f' % chance.mean(),
+                'samples with a disk touching the blades':
+                    '%d of %d runs had a disk ride a blade' % (
+                        np.count_nonzero(riding), len(runs))}
             rows.append([cells.get(h, '') for h in header])
         write_table(self.output_path('table.md'), header, rows)
         self.plot([c for c, d_dx in zip(curves, resolutions) if d_dx == 5],

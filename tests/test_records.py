@@ -848,12 +848,13 @@ def test_study_resolution_sets_other_resolutions_beside_the_study(
 
 def synthetic_impeller_run(path, d_dx, alpha_delta, fluid_power,
                            speed=3, t_final=11.0, caught=None, lacey=0.5,
-                           **options):
+                           touching=None, **options):
     """A made-up completed impeller run of density 1050 to ``t_final``,
     sampled every 0.05 s (every tenth, a record's, every 0.5 s), with scheme
     alpha = delta = ``alpha_delta``: the fluid's torque on the impeller
     takes ``fluid_power`` W/m before t = 2 s and twice it from then, the
-    disks' 10 W/m throughout. With ``caught`` (a, b), it has the impeller
+    disks' 10 W/m throughout (with ``touching`` (a, b), for a <= t < b
+    only, and none otherwise). With ``caught`` (a, b), it has the impeller
     series, output every 0.5 s: the fluid turning at 0.9 of the impeller's
     rate inside the blades' circle and a disk 0.37 m from the shaft for a
     <= t < b (0.6 m otherwise), when the blades' stretch 0.3-0.4 m takes
@@ -892,7 +893,10 @@ def synthetic_impeller_run(path, d_dx, alpha_delta, fluid_power,
                            'F_particles': [[0.0, 0.0, 0.0]] * n,
                            'T_fluid': [[0.0, 0.0, -p / rate]
                                        for p in fluid],
-                           'T_particles': [[0.0, 0.0, -10.0 / rate]] * n}}}
+                           'T_particles': [
+                               [0.0, 0.0, -10.0 / rate if touching is None
+                                or touching[0] <= s < touching[1] else 0.0]
+                               for s in t]}}}
     if caught is not None:
         out = [0.5 * k for k in range(int(round(t_final / 0.5)) + 1)]
         inside = [caught[0] <= s < caught[1] for s in out]
@@ -1025,16 +1029,17 @@ def test_impeller_repeats_count_the_runs_with_a_disk_between_the_blades(
         'impeller_rho_1050_v1_d_dx_6_alpha_delta_0.12',
         'impeller_rho_1050_v1_d_dx_7_alpha_delta_0.14_tf_6']
     synthetic_impeller_run(runs[0][3].input_path(), 5, 0.1, 100.0, speed=1,
-                           t_final=7.0, caught=(9, 9))
+                           t_final=7.0, caught=(9, 9), touching=(9, 9))
     synthetic_impeller_run(runs[2][3].input_path(), 6, 0.12, 50.0, speed=1,
-                           caught=(3, 5))
+                           caught=(3, 5), touching=(3, 5))
     synthetic_impeller_run(runs[3][3].input_path(), 7, 0.14, 60.0, speed=1,
                            t_final=6.0, caught=(9, 9))
     # Seed 2's disk at D/dx = 5 rides between the blades over 3-4.6 s, at
     # more than half the window's outputs: caught; seed 4's over 2-3 s,
     # before the window; seed 3's at D/dx = 6 over 4-5 s, at two outputs of
-    # five: a disk passing the tips, not caught. Seed 5 at D/dx = 5 has not
-    # run.
+    # five: a disk passing the tips, not caught. Each disk inside the
+    # circle touches the blades then, but seed 2's, which rides with the
+    # fluid between them. Seed 5 at D/dx = 5 has not run.
     for case, (d_dx, alpha), seed, power, caught, lacey in zip(
             problem.cases[:4] + problem.cases[5:],
             4 * [(5, 0.1)] + 4 * [(6, 0.12)],
@@ -1044,7 +1049,9 @@ def test_impeller_repeats_count_the_runs_with_a_disk_between_the_blades(
              (9, 9)), (0.6, 0.7, 0.8, 0.9, 0.5, 0.5, 0.5, 0.5)):
         synthetic_impeller_run(case.input_path(), d_dx, alpha, power,
                                speed=1, t_final=5.0, caught=caught,
-                               lacey=lacey, disk_jitter=1e-4, seed=seed)
+                               touching=(9, 9) if seed == 2 and d_dx == 5
+                               else caught, lacey=lacey, disk_jitter=1e-4,
+                               seed=seed)
     problem.run()
     lines = (tmp_path / 'figures' / 'impeller_repeats' / 'table.md'
              ).read_text().splitlines()
@@ -1063,21 +1070,27 @@ def test_impeller_repeats_count_the_runs_with_a_disk_between_the_blades(
     assert rows[0][2:5] == ['5', '0.1, 0.1', 'none']
     # Seed 2: outputs at 3 to 4.5 s of 3, 3.5, ..., 5 s with the disk.
     assert rows[5][2:6] == ['5', '0.1, 0.1', '0.0001 m, seed 2', '3-5 s']
-    assert rows[5][-4:-2] == ['4/5', '0.370'] and \
-        rows[4][-4:-2] == ['0/5', '0.600']
+    assert rows[5][-6:-4] == ['4/5', '0.370'] and \
+        rows[4][-6:-4] == ['0/5', '0.600']
     # Seed 4's disk came in at 2 and 2.5 s: none in the window, but the
     # closest approach counts from 2 s.
-    assert rows[7][-4:-2] == ['0/5', '0.370']
-    assert rows[2][-4:-2] == ['4/5', '0.370'] and \
+    assert rows[7][-6:-4] == ['0/5', '0.370']
+    assert rows[2][-6:-4] == ['4/5', '0.370'] and \
         rows[9][2:4] == ['6', '0.12, 0.12']
     # Seed 3 at D/dx = 6: outputs at 4 and 4.5 s with the disk.
-    assert rows[11][-4:-2] == ['2/5', '0.370']
+    assert rows[11][-6:-4] == ['2/5', '0.370']
     # Caught: seed 2 at D/dx = 5; ImpellerDissipation's run (4/5) at 6.
-    assert [r[-4] for r in rows[-2:]] == ['1 of 5 runs caught a disk'] * 2
+    assert [r[-6] for r in rows[-2:]] == ['1 of 5 runs caught a disk'] * 2
+    # A disk touching the blades at 3-4.5 s of 3, 3.5, ..., 5 s: 8 W/m into
+    # the disks, riding a blade; seed 2's touches them at no sample.
+    assert rows[2][-2:] == ['8', '4/5'] and rows[5][-2:] == ['0', '0/5']
+    assert [r[-1] for r in rows[-2:]] == [
+        '0 of 5 runs had a disk ride a blade',
+        '1 of 5 runs had a disk ride a blade']
     # The Lacey index of each run and its chance spread; over the five at
     # D/dx = 5 (0.5, 0.6, ..., 0.9), 0.7 with s.d. 0.158.
-    assert rows[4][-2:] == ['0.600', '0.100']
-    assert [r[-2:] for r in rows[-2:]] == [
+    assert rows[4][-4:-2] == ['0.600', '0.100']
+    assert [r[-4:-2] for r in rows[-2:]] == [
         ['0.700 +- 0.158 (0.500-0.900)', '0.100'],
         ['0.500 +- 0.000 (0.500-0.500)', '0.100']]
     assert (tmp_path / 'figures' / 'impeller_repeats' /
