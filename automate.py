@@ -1783,11 +1783,16 @@ class StudyResolution(StudyVariants):
         return row[:2] + [''] * 3 + row[2:]
 
 
+def curve_arrays(res, name):
+    """The series of results ``res``' curves ``name``, as arrays."""
+    return {k: np.asarray(v) for k, v in res['curves'][name].items()}
+
+
 def stirrer_series(res, source):
     """A stirred-tank run's stirrer series as arrays at every tenth sample,
     a record's (``source`` 'record') or a run's alike, so that a run's
     numbers do not change when its outputs are gone."""
-    st = {k: np.asarray(v) for k, v in res['curves']['stirrer'].items()}
+    st = curve_arrays(res, 'stirrer')
     if source == 'run':
         st = {k: v[::RECORD_EVERY] for k, v in st.items()}
     return st
@@ -2026,8 +2031,7 @@ class ImpellerCaughtDisk(StudyVariants):
     def impeller_series(self, name, res, curves):
         """Run ``name``'s impeller series (from its results ``res``), as
         arrays, checked to have the bands of those in ``curves``."""
-        series = {k: np.asarray(v)
-                  for k, v in res['curves']['impeller'].items()}
+        series = curve_arrays(res, 'impeller')
         bands = self.band_names(series)
         if self.plotted_band not in bands or any(
                 self.band_names(c[4]) != bands for c in curves):
@@ -2205,8 +2209,7 @@ class ImpellerRepeats(ImpellerCaughtDisk):
             series = self.impeller_series(name, res, curves)
             b = min(self.window[1], res['t_final'])
             s = series['t']
-            mixing = {k: np.asarray(v)
-                      for k, v in res['curves']['mixing'].items()}
+            mixing = curve_arrays(res, 'mixing')
             lacey, chance = (window_mean(mixing['t'], mixing[k], a, b) for k
                              in ('lacey', 'lacey_relabelled_sd'))
             disks_power, touching, samples_in = self.blade_contact(

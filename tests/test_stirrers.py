@@ -392,11 +392,11 @@ def test_jittered_moves_each_point_within_its_ball_reproducibly():
         np.testing.assert_array_equal(jittered(points, 0.0, seed=7), points)
 
 
-@pytest.mark.parametrize('example, cls, bodies', [
-    ('stirred_tank_mixing', 'StirredTankMixing', 'disks'),
-    ('stirred_tank_3d', 'StirredTank3D', 'spheres')])
-def test_stirred_tank_disk_jitter_moves_each_body_rigidly(tmp_path, example,
-                                                          cls, bodies):
+@pytest.mark.parametrize('example, cls, bodies, centres_of', [
+    ('stirred_tank_mixing', 'StirredTankMixing', 'disks', 'disk_centres'),
+    ('stirred_tank_3d', 'StirredTank3D', 'spheres', 'sphere_centres')])
+def test_stirred_tank_disk_jitter_moves_each_body_rigidly(
+        tmp_path, example, cls, bodies, centres_of):
     """``--disk-jitter 0.05 D --seed 3`` (the largest allowed): each disk
     (3D: sphere), its members and its mass centre move by the same
     displacement of at most 0.05 D. In 2D the fluid does not move (the
@@ -414,8 +414,7 @@ def test_stirred_tank_disk_jitter_moves_each_body_rigidly(tmp_path, example,
         app = getattr(module, cls)()
         arrays = example_scene(app, ['-q', '-d', str(tmp_path), '--tf',
                                      '0.001', '--repulsion', '0'] + extra)
-        centres = getattr(app, {'disks': 'disk_centres'}.get(
-            bodies, 'sphere_centres'))()[0]
+        centres = getattr(app, centres_of)()[0]
         scenes.append((centres, arrays))
     (c0, a0), (c1, a1) = scenes
     shift = c1 - c0
